@@ -1,0 +1,4 @@
+file(GLOB PACKBED_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(packbed ${PACKBED_APP_SOURCES})
+target_link_libraries(packbed PRIVATE packbed::core packbed::geometry packbed::porosity
+  packbed::drop packbed::dem CLI11::CLI11 nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX packbed_warnings)

@@ -1,0 +1,119 @@
+#pragma once
+// The scene: plain data describing one packed-bed design, SI units throughout.
+// A Scene handed to a packer or to the porosity layer is always resolved (every default filled in,
+// derived values such as insert radii computed) and valid: see core/scene_resolve.hpp.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace packbed {
+
+// z-axis cylinder, floor at z = 0.
+struct Container {
+  double diameter = 0.120;  // inner diameter D [m]
+  double height = 0.150;    // H [m]
+};
+
+// n equidistant concentric tubes. Volume-less (thickness 0): gap D' = D/(2n+1), tube k (1..n, inside
+// out) at radius (2k-1)D'/2. Thick: walls centred on those radii, every gap D/(2n+1) - t.
+struct ConcentricInserts {
+  int count = 0;
+  double thickness = 0.0;  // t [m]; 0 = volume-less, both faces active
+  double height = 0.0;     // [m]; resolved: 0 in a file means the full container height
+  std::vector<double> radii;  // resolved: centre-line radius of each tube, inside out
+};
+
+// m radial plates at equal angles, plate k at angle 2*pi*k/m from +x.
+struct RadialPlates {
+  int count = 0;
+  double thickness = 0.0;     // [m]; 0 = volume-less
+  double inner_radius = 0.0;  // [m]; plates run from here to the outer wall
+  double height = 0.0;        // [m]; resolved: 0 in a file means the full container height
+  std::vector<double> angles;  // resolved: angle of each plate [rad]
+};
+
+struct SizeClass {
+  double diameter = 0.0;  // [m]
+  double fraction = 0.0;  // mass or number fraction, see SizeDistribution::basis
+};
+
+struct SizeDistribution {
+  enum class Basis { mass, number };
+  Basis basis = Basis::mass;
+  std::vector<SizeClass> classes;  // one class = monodisperse
+};
+
+// How many particles: exactly one of these is set in a resolved scene; `count` is always resolved.
+struct ParticleAmount {
+  std::optional<std::int64_t> count;
+  std::optional<double> mass;         // total mass [kg]
+  std::optional<double> fill_height;  // bed height [m], converted with `assumed_porosity`
+  double assumed_porosity = 0.40;     // used only to turn mass/fill height into a count (reported)
+};
+
+struct Material {
+  std::string name = "glass";
+  double youngs_modulus = 1e8;  // Y [Pa]
+  double poisson_ratio = 0.23;
+  double density = 2500.0;      // [kg/m^3]
+};
+
+struct ContactLaw {
+  double friction = 0.19;     // Coulomb mu
+  double restitution = 0.93;  // e
+};
+
+struct DemParameters {
+  double dt = 0.0;                 // [s]; 0 = derive from rayleigh_fraction
+  double rayleigh_fraction = 0.15; // dt = fraction * Rayleigh time when dt == 0
+  enum class Pouring { rain, cloud };  // steady rain from a fixed height, or all at once
+  Pouring pouring = Pouring::rain;
+  double insertion_rate = 1e5;     // [particles/s] for rain
+  double insertion_z_min = 0.0;    // [m]; 0 = resolved from the expected bed height
+  double insertion_z_max = 0.0;    // [m]
+  double initial_velocity = 0.0;   // [m/s] downward speed at insertion
+  double settle_kinetic_energy = 1e-9;  // [J] per particle
+  double settle_max_velocity = 0.01;    // [m/s]
+  double settle_hold_time = 0.01;       // [s] both must hold this long
+  double max_time = 3.0;                // [s] physical time limit
+  double skin = 0.0;                    // [m]; 0 = 0.25 * smallest diameter
+  double gravity = 9.81;                // [m/s^2]
+};
+
+struct DropParameters {
+  double tolerance = 2e-9;         // relative to the radius
+  int max_events_per_sphere = 2000;
+  int max_redrops = 20;
+  double release_height = 0.0;     // [m] above the current bed top; 0 = one largest diameter
+};
+
+struct AnalysisParameters {
+  enum class PorosityMethod { exact, mc };
+  PorosityMethod porosity_method = PorosityMethod::exact;
+  double window_height = 0.030;  // [m] control-cylinder height
+  int window_count = 5;
+  std::int64_t mc_points = 10'000'000;
+  double profile_bin = 0.0;      // [m]; 0 = d/40 with d the mean diameter
+  bool exclude_inaccessible = true;  // drop cells no particle fits into from the bulk figure
+};
+
+struct Scene {
+  std::string name = "default";
+  Container container;
+  ConcentricInserts inserts;
+  RadialPlates plates;
+  SizeDistribution sizes;
+  ParticleAmount amount;
+  Material particle_material;
+  Material wall_material;
+  ContactLaw particle_particle;
+  ContactLaw particle_wall;
+  DemParameters dem;
+  DropParameters drop;
+  AnalysisParameters analysis;
+  std::uint64_t seed = 1;
+  std::vector<std::string> assumptions;  // what resolution assumed that the user did not say
+};
+
+}  // namespace packbed
