@@ -49,7 +49,9 @@ struct ParticleAmount {
   std::optional<std::int64_t> count;
   std::optional<double> mass;         // total mass [kg]
   std::optional<double> fill_height;  // bed height [m], converted with `assumed_porosity`
-  double assumed_porosity = 0.40;     // used only to turn mass/fill height into a count (reported)
+  // Used only to turn a fill height into a count: a lower bound on bed porosity, so the count is an
+  // upper bound and the packers stop at the fill height (reported in Scene::assumptions).
+  double assumed_porosity = 0.30;
 };
 
 struct Material {
@@ -114,6 +116,7 @@ struct Scene {
   AnalysisParameters analysis;
   std::uint64_t seed = 1;
   std::vector<std::string> assumptions;  // what resolution assumed that the user did not say
+  std::vector<std::string> warnings;     // valid but suspicious (cells no particle fits into, large dt)
 };
 
 }  // namespace packbed

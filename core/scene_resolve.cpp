@@ -1,0 +1,276 @@
+#include "core/scene_resolve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/input_error.hpp"
+#include "core/size_distribution.hpp"
+
+namespace packbed {
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+void require_positive(const std::string& key, double v, const char* unit = " m") {
+  if (!(v > 0)) throw InputError(key, "must be positive (got " + num(v) + unit + ")");
+}
+void require_non_negative(const std::string& key, double v, const char* unit = " m") {
+  if (!(v >= 0)) throw InputError(key, "must not be negative (got " + num(v) + unit + ")");
+}
+
+void validate_material(const std::string& key, const Material& m) {
+  require_positive(key + ".youngs_modulus", m.youngs_modulus, " Pa");
+  require_positive(key + ".density", m.density, " kg/m^3");
+  if (!(m.poisson_ratio > -1 && m.poisson_ratio < 0.5))
+    throw InputError(key + ".poisson_ratio", "must lie in (-1, 0.5) (got " + num(m.poisson_ratio) + ")");
+}
+
+void validate_contact(const std::string& key, const ContactLaw& c) {
+  if (!(c.friction >= 0)) throw InputError(key + ".friction", "must not be negative (got " + num(c.friction) + ")");
+  if (!(c.restitution > 0 && c.restitution <= 1))
+    throw InputError(key + ".restitution", "must lie in (0, 1] (got " + num(c.restitution) + ")");
+}
+
+void resolve_sizes(const Scene& s) {
+  if (s.sizes.classes.empty()) throw InputError("particles.sizes", "no particle sizes given");
+  double sum = 0;
+  for (std::size_t i = 0; i < s.sizes.classes.size(); ++i) {
+    const std::string key = "particles.sizes[" + std::to_string(i) + "]";
+    require_positive(key + ".diameter", s.sizes.classes[i].diameter);
+    if (!(s.sizes.classes[i].fraction >= 0))
+      throw InputError(key + ".fraction", "must not be negative (got " + num(s.sizes.classes[i].fraction) + ")");
+    sum += s.sizes.classes[i].fraction;
+  }
+  if (std::abs(sum - 1) > 1e-6)
+    throw InputError("particles.sizes", std::string(s.sizes.basis == SizeDistribution::Basis::mass ? "mass" : "number") +
+                                            " fractions sum to " + num(sum) + ", not 1");
+}
+
+void resolve_inserts(Scene& s) {
+  ConcentricInserts& in = s.inserts;
+  const double D = s.container.diameter, R = D / 2, t = in.thickness;
+  if (in.count < 0) throw InputError("inserts.count", "must not be negative (got " + std::to_string(in.count) + ")");
+  require_non_negative("inserts.thickness", t);
+  require_non_negative("inserts.height", in.height);
+  if (in.height == 0) in.height = s.container.height;
+  if (in.height > s.container.height)
+    throw InputError("inserts.height", num(in.height) + " m exceeds the container height " + num(s.container.height) + " m");
+  if (in.count == 0) {
+    in.radii.clear();
+    return;
+  }
+  if (in.radii.empty()) {
+    const double gap = insert_gap(D, in.count, t);
+    if (gap <= 0)
+      throw InputError("inserts.thickness", num(t) + " m leaves no gap between tubes (gap D/(2n+1) = " +
+                                                num(D / (2 * in.count + 1)) + " m)");
+    in.radii = equidistant_radii(D, in.count);
+    return;
+  }
+  // Explicit radii: tubes must be ordered, clear of each other, of the axis and of the outer wall.
+  if (static_cast<int>(in.radii.size()) != in.count)
+    throw InputError("inserts.radii", "gives " + std::to_string(in.radii.size()) + " radii for " +
+                                          std::to_string(in.count) + " inserts");
+  double inner = 0;  // outer face of the previous wall (the axis first)
+  for (std::size_t k = 0; k < in.radii.size(); ++k) {
+    const std::string key = "inserts.radii[" + std::to_string(k) + "]";
+    const double r = in.radii[k];
+    if (r + t / 2 >= R)
+      throw InputError(key, "tube at r = " + num(r) + " m (outer face " + num(r + t / 2) +
+                                " m) is outside the container (radius " + num(R) + " m)");
+    if (r - t / 2 <= inner)
+      throw InputError(key, "tube at r = " + num(r) + " m leaves no gap to the wall or axis inside it");
+    inner = r + t / 2;
+  }
+}
+
+void resolve_plates(Scene& s) {
+  RadialPlates& p = s.plates;
+  const double R = s.container.diameter / 2, t = p.thickness;
+  if (p.count < 0) throw InputError("plates.count", "must not be negative (got " + std::to_string(p.count) + ")");
+  require_non_negative("plates.thickness", t);
+  require_non_negative("plates.inner_radius", p.inner_radius);
+  require_non_negative("plates.height", p.height);
+  if (p.height == 0) p.height = s.container.height;
+  if (p.height > s.container.height)
+    throw InputError("plates.height", num(p.height) + " m exceeds the container height " + num(s.container.height) + " m");
+  if (p.count == 0) {
+    p.angles.clear();
+    return;
+  }
+  if (p.inner_radius >= R)
+    throw InputError("plates.inner_radius", num(p.inner_radius) + " m is not inside the container (radius " + num(R) + " m)");
+  // Plates fit when neighbours are still apart where they are widest apart, at the outer wall: a plate
+  // of thickness t covers the half-angle asin(t/2R) there, so m plates need t < 2R sin(pi/m). Near the
+  // axis thick plates merge into one solid hub; that is wall, not an error.
+  const double limit = p.count == 1 ? 2 * R : 2 * R * std::sin(M_PI / p.count);
+  if (t >= limit)
+    throw InputError("plates.count", std::to_string(p.count) + " plates " + num(t) +
+                                         " m thick do not fit: they close the container at the outer wall "
+                                         "(need thickness < 2R sin(pi/m) = " + num(limit) + " m)");
+  if (p.angles.empty()) {
+    for (int k = 0; k < p.count; ++k) p.angles.push_back(2 * M_PI * k / p.count);
+    return;
+  }
+  if (static_cast<int>(p.angles.size()) != p.count)
+    throw InputError("plates.angles", "gives " + std::to_string(p.angles.size()) + " angles for " +
+                                          std::to_string(p.count) + " plates");
+  for (std::size_t k = 0; k < p.angles.size(); ++k)
+    if (!(p.angles[k] >= 0 && p.angles[k] < 2 * M_PI) || (k > 0 && p.angles[k] <= p.angles[k - 1]))
+      throw InputError("plates.angles[" + std::to_string(k) + "]", "angles must increase within [0, 2 pi)");
+}
+
+// Free cross-section area: the container minus tube and plate material.
+double free_area(const Scene& s) {
+  const double R = s.container.diameter / 2;
+  double area = M_PI * R * R;
+  for (double r : s.inserts.radii) area -= 2 * M_PI * r * s.inserts.thickness;
+  area -= s.plates.count * s.plates.thickness * (R - s.plates.inner_radius);
+  return std::max(area, 0.0);
+}
+
+void resolve_amount(Scene& s) {
+  ParticleAmount& a = s.amount;
+  const double v_mean = mean_particle_volume(s.sizes);
+  if (a.mass && a.fill_height)
+    throw InputError("particles.mass", "give either particles.mass or particles.fill_height, not both");
+  if (!(a.assumed_porosity >= 0 && a.assumed_porosity < 1))
+    throw InputError("particles.assumed_porosity", "must lie in [0, 1) (got " + num(a.assumed_porosity) + ")");
+  if (a.count && *a.count <= 0)
+    throw InputError("particles.count", "must be positive (got " + std::to_string(*a.count) + ")");
+  if (a.mass) {
+    require_positive("particles.mass", *a.mass, " kg");
+    const double particle_mass = s.particle_material.density * v_mean;
+    const auto from_mass = static_cast<std::int64_t>(std::llround(*a.mass / particle_mass));
+    if (from_mass < 1) throw InputError("particles.mass", num(*a.mass) + " kg is less than one particle");
+    if (a.count && *a.count != from_mass)
+      throw InputError("particles.count", std::to_string(*a.count) + " conflicts with particles.mass, which gives " +
+                                              std::to_string(from_mass));
+    if (!a.count)
+      s.assumptions.push_back("particle count " + std::to_string(from_mass) + " from total mass " + num(*a.mass) +
+                              " kg and the mean particle mass " + num(particle_mass) + " kg");
+    a.count = from_mass;
+  }
+  if (a.fill_height) {
+    require_positive("particles.fill_height", *a.fill_height);
+    if (*a.fill_height > s.container.height)
+      throw InputError("particles.fill_height", num(*a.fill_height) + " m exceeds the container height " +
+                                                    num(s.container.height) + " m");
+    if (!a.count) {
+      a.count = static_cast<std::int64_t>(
+          std::ceil(free_area(s) * *a.fill_height * (1 - a.assumed_porosity) / v_mean));
+      s.assumptions.push_back("particle count " + std::to_string(*a.count) + " from fill height " +
+                              num(*a.fill_height) + " m assumes porosity " + num(a.assumed_porosity) +
+                              " (an upper bound; packing stops at the fill height)");
+    }
+  }
+  if (!a.count) {
+    a.count = 40000;
+    s.assumptions.push_back("no particle amount given: 40000 particles");
+  }
+}
+
+void resolve_dem(Scene& s) {
+  DemParameters& d = s.dem;
+  const double d_min = min_diameter(s.sizes), d_max = max_diameter(s.sizes), H = s.container.height;
+  require_non_negative("dem.dt", d.dt, " s");
+  require_positive("dem.rayleigh_fraction", d.rayleigh_fraction, "");
+  require_positive("dem.insertion_rate", d.insertion_rate, " 1/s");
+  require_non_negative("dem.initial_velocity", d.initial_velocity, " m/s");
+  require_positive("dem.settle_kinetic_energy", d.settle_kinetic_energy, " J");
+  require_positive("dem.settle_max_velocity", d.settle_max_velocity, " m/s");
+  require_non_negative("dem.settle_hold_time", d.settle_hold_time, " s");
+  require_positive("dem.max_time", d.max_time, " s");
+  require_non_negative("dem.skin", d.skin);
+  require_non_negative("dem.gravity", d.gravity, " m/s^2");
+  require_non_negative("dem.insertion_z_min", d.insertion_z_min);
+  require_non_negative("dem.insertion_z_max", d.insertion_z_max);
+
+  const double t_rayleigh = rayleigh_time(s.particle_material, d_min / 2);
+  if (d.dt == 0) {
+    d.dt = d.rayleigh_fraction * t_rayleigh;
+    s.assumptions.push_back("dem.dt = " + num(d.rayleigh_fraction) + " x Rayleigh time of the smallest particle = " +
+                            num(d.dt) + " s");
+  }
+  if (d.dt > 0.2 * t_rayleigh)
+    s.warnings.push_back("dem.dt = " + num(d.dt) + " s exceeds 0.2 x Rayleigh time (" + num(0.2 * t_rayleigh) + " s)");
+  if (d.skin == 0) d.skin = 0.25 * d_min;
+
+  if (d.insertion_z_min == 0 && d.insertion_z_max == 0) {
+    // Rain from above the expected bed top (porosity 0.45, on the loose side, over the free area).
+    const double bed = s.amount.fill_height
+                           ? *s.amount.fill_height
+                           : static_cast<double>(*s.amount.count) * mean_particle_volume(s.sizes) /
+                                 (free_area(s) * (1 - 0.45));
+    d.insertion_z_min = bed + 5 * d_max;
+    d.insertion_z_max = std::min(d.insertion_z_min + 10 * d_max, H - d_max / 2);
+    if (d.insertion_z_max - d.insertion_z_min < 2 * d_max) {
+      d.insertion_z_max = H - d_max / 2;
+      d.insertion_z_min = std::max(d_max, d.insertion_z_max - 2 * d_max);
+      s.warnings.push_back("container.height " + num(H) + " m leaves little room above the expected bed (" + num(bed) +
+                           " m) for pouring");
+    }
+    s.assumptions.push_back("dem insertion region z in [" + num(d.insertion_z_min) + ", " + num(d.insertion_z_max) +
+                            "] m, above the expected bed height " + num(bed) + " m");
+  }
+  if (!(d.insertion_z_min < d.insertion_z_max))
+    throw InputError("dem.insertion_z_max", "must exceed dem.insertion_z_min (" + num(d.insertion_z_min) + " m)");
+  if (d.insertion_z_max > H)
+    throw InputError("dem.insertion_z_max", num(d.insertion_z_max) + " m is above the container top " + num(H) + " m");
+}
+
+}  // namespace
+
+std::vector<double> equidistant_radii(double container_diameter, int n) {
+  const double gap = container_diameter / (2 * n + 1);
+  std::vector<double> radii;
+  for (int k = 1; k <= n; ++k) radii.push_back((2 * k - 1) * gap / 2);
+  return radii;
+}
+
+double insert_gap(double container_diameter, int n, double thickness) {
+  return container_diameter / (2 * n + 1) - (n > 0 ? thickness : 0.0);
+}
+
+double rayleigh_time(const Material& m, double radius) {
+  const double shear_modulus = m.youngs_modulus / (2 * (1 + m.poisson_ratio));
+  return M_PI * radius * std::sqrt(m.density / shear_modulus) / (0.1631 * m.poisson_ratio + 0.8766);
+}
+
+Scene resolve(Scene s) {
+  s.assumptions.clear();
+  s.warnings.clear();
+  require_positive("container.diameter", s.container.diameter);
+  require_positive("container.height", s.container.height);
+  resolve_sizes(s);
+  validate_material("materials.particle", s.particle_material);
+  validate_material("materials.wall", s.wall_material);
+  validate_contact("contact.particle_particle", s.particle_particle);
+  validate_contact("contact.particle_wall", s.particle_wall);
+  resolve_inserts(s);
+  resolve_plates(s);
+  resolve_amount(s);
+  resolve_dem(s);
+
+  DropParameters& drop = s.drop;
+  require_positive("drop.tolerance", drop.tolerance, "");
+  if (drop.max_events_per_sphere < 1) throw InputError("drop.max_events_per_sphere", "must be at least 1");
+  if (drop.max_redrops < 0) throw InputError("drop.max_redrops", "must not be negative");
+  require_non_negative("drop.release_height", drop.release_height);
+  if (drop.release_height == 0) drop.release_height = max_diameter(s.sizes);
+
+  AnalysisParameters& an = s.analysis;
+  require_positive("analysis.window_height", an.window_height);
+  if (an.window_count < 1) throw InputError("analysis.window_count", "must be at least 1");
+  if (an.mc_points < 1) throw InputError("analysis.mc_points", "must be at least 1");
+  require_non_negative("analysis.profile_bin", an.profile_bin);
+  if (an.profile_bin == 0) an.profile_bin = mean_diameter(s.sizes) / 40;
+  return s;
+}
+
+}  // namespace packbed
