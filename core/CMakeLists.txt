@@ -5,4 +5,5 @@ target_include_directories(packbed_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(packbed_core PUBLIC PACKBED_VERSION="${PROJECT_VERSION}"
   PACKBED_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(packbed_core PUBLIC Eigen3::Eigen
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json packbed_warnings)
+  nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus packbed_warnings)
