@@ -1,6 +1,7 @@
 #include "core/scene_file.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
@@ -307,8 +308,10 @@ Scene parse_scene_toml(std::string_view text, const std::string& source_name) {
 }
 
 Scene load_scene_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "cannot read scene file: is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot read scene file");
+  if (!in) throw InputError(path, "cannot read scene file (" + std::string(std::filesystem::exists(path, ec) ? "permission denied" : "no such file") + ")");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path, "cannot read scene file");
