@@ -52,7 +52,9 @@ class CellGrid {
     int i, j, k;
   };
   int axis(double v, int k) const {
-    return std::clamp(static_cast<int>(std::floor((v - lo_[k]) * inv_)), 0, n_[k] - 1);
+    // Clamp before the cast: a point far outside the box must not overflow int.
+    const double c = std::clamp(std::floor((v - lo_[k]) * inv_), 0.0, static_cast<double>(n_[k] - 1));
+    return static_cast<int>(c);
   }
   Coord coord(const Vec3& x) const { return {axis(x[0], 0), axis(x[1], 1), axis(x[2], 2)}; }
   std::size_t flat(Coord c) const {

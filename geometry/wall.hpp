@@ -39,8 +39,14 @@ struct Plate {
 using Wall = std::variant<Floor, OuterWall, Tube, Plate>;
 
 // The point of the wall solid closest to x, the unit normal from that point towards x, and the
-// signed distance (negative when x is inside a solid of non-zero thickness). At a point exactly on a
-// volume-less wall the normal is one of the two face normals.
+// signed distance: a sphere of radius r at x overlaps the wall by r - distance along `normal`, which
+// is the direction that pushes it out (the contact normal for the force on the sphere).
+// Outside a solid, point/normal/distance are the Euclidean closest point; faces, rims and edges all
+// come from the same clamp. Inside a thick tube or plate the distance is minus the depth below the
+// nearest free face, and the normal is that face's outward normal: faces resting on the floor (the
+// bottom of tubes and plates) and a plate's outer end (it meets the outer wall) are not ways out.
+// Exactly on a volume-less wall the distance is 0 and the normal is its outer (tube) or +v (plate)
+// face normal.
 struct WallPoint {
   Vec3 point;
   Vec3 normal;

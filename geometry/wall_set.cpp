@@ -4,7 +4,7 @@ namespace packbed {
 
 WallSet build_walls(const Scene& scene) {
   WallSet set;
-  set.radius = scene.container.diameter / 2;
+  set.radius = outer_face_radius(scene);
   set.height = scene.container.height;
   set.walls.push_back(Floor{});
   set.walls.push_back(OuterWall{set.radius});
@@ -15,6 +15,11 @@ WallSet build_walls(const Scene& scene) {
     set.walls.push_back(Plate{angle, scene.plates.inner_radius, set.radius,
                               scene.plates.thickness / 2, scene.plates.height});
   return set;
+}
+
+double outer_face_radius(const Scene& scene) {
+  const double t = scene.inserts.count > 0 ? scene.inserts.thickness : 0.0;
+  return scene.container.diameter / 2 - t / 2;
 }
 
 bool admits(const WallSet& walls, const Vec3& x, double r, double tolerance) {
