@@ -1,0 +1,17 @@
+#pragma once
+// The subcommands of `packbed`, one add_*_command per app/command_*.cpp.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "app/scene_options.hpp"
+
+namespace packbed {
+
+// `packbed check [scene options] [--json] [--out DIR]`: the resolved scene as TOML (or JSON) on stdout.
+void add_check_command(CLI::App& app);
+
+// The root run `packbed --method dem|drop ...`: pack, analyse, print a summary, write `out` if given.
+// Implemented in app/command_pack.cpp.
+int run_pack(const SceneOptions& options, const std::string& method, int threads, const std::string& out);
+
+}  // namespace packbed

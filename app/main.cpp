@@ -1,0 +1,44 @@
+// packbed: packed beds of spheres in cylinders with inserts. Parse -> load scene -> run -> write.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "core/input_error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace packbed;
+  CLI::App app{"packbed: pack spheres into cylinders with concentric inserts and radial plates, "
+               "measure porosity"};
+  app.set_version_flag("--version", std::string("packbed ") + PACKBED_VERSION);
+  SceneOptions scene;
+  std::string method = "drop", out;
+  int threads = 0;
+  add_scene_options(app, scene);
+  app.add_option("--method", method, "packer: dem (reference) or drop (fast)")
+      ->check(CLI::IsMember({"dem", "drop"}));
+  app.add_option("--threads", threads, "threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--out", out, "write particles, report and profiles into this directory");
+  add_check_command(app);
+  app.require_subcommand(0, 1);
+
+  try {
+    app.parse(argc, argv);
+    if (app.get_subcommands().empty()) return run_pack(scene, method, threads, out);
+    return 0;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "packbed: error: " << e.what() << " (see packbed --help)\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << "packbed: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "packbed: failed: " << e.what() << "\n";
+    return 1;
+  }
+}

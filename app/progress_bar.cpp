@@ -1,0 +1,43 @@
+#include "app/progress_bar.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <unistd.h>
+
+namespace packbed {
+
+Progress make_progress_bar(const std::string& label, std::int64_t min_total) {
+  struct State {
+    std::mutex mutex;
+    std::chrono::steady_clock::time_point last{};
+    bool drawn = false, finished = false;
+  };
+  auto state = std::make_shared<State>();
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  return [state, label, min_total, terminal](std::int64_t done, std::int64_t total) {
+    if (!terminal || total < min_total) return;
+    std::lock_guard<std::mutex> lock(state->mutex);
+    if (state->finished) return;
+    const auto now = std::chrono::steady_clock::now();
+    const bool complete = done >= total;
+    if (!complete && state->drawn && now - state->last < std::chrono::milliseconds(200)) return;
+    state->last = now;
+    state->drawn = true;
+    const double fraction = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+    constexpr int width = 40;
+    const int filled = static_cast<int>(fraction * width);
+    char bar[width + 1];
+    for (int i = 0; i < width; ++i) bar[i] = i < filled ? '#' : '.';
+    bar[width] = '\0';
+    std::fprintf(stderr, "\r%s [%s] %3d%%", label.c_str(), bar, static_cast<int>(100 * fraction));
+    if (complete) {
+      std::fputc('\n', stderr);
+      state->finished = true;
+    }
+    std::fflush(stderr);
+  };
+}
+
+}  // namespace packbed
