@@ -1,0 +1,197 @@
+#include "packers/dem/dem_packer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "core/input_error.hpp"
+#include "core/rng.hpp"
+#include "geometry/wall_set.hpp"
+#include "packers/dem/contact_material.hpp"
+#include "packers/dem/insertion.hpp"
+#include "packers/dem/stepper.hpp"
+
+namespace packbed {
+namespace {
+
+using dem::HertzHistory;
+using dem::Stepper;
+
+// Packing fraction assumed when guessing the bed height for the rain slab (a loose poured bed).
+constexpr double kBedPackingFraction = 0.58;
+// Packing fraction of the cloud: random sequential addition reaches it quickly (its limit is ~0.38).
+constexpr double kCloudPackingFraction = 0.25;
+constexpr int kAttempts = 1000;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+void check_inputs(const Scene& scene, const std::vector<double>& radii, int threads) {
+  const DemParameters& d = scene.dem;
+  if (radii.empty()) throw InputError("particles", "the DEM packer got an empty pool of radii");
+  for (double r : radii)
+    if (!(r > 0) || !std::isfinite(r)) throw InputError("particles", "radius " + fmt(r) + " m is not positive");
+  if (threads < 1) throw InputError("threads", "must be at least 1");
+  if (d.dt < 0) throw InputError("dem.dt", "must be >= 0 (0 = from the Rayleigh time)");
+  if (d.dt == 0 && !(d.rayleigh_fraction > 0)) throw InputError("dem.rayleigh_fraction", "must be > 0");
+  if (d.pouring == DemParameters::Pouring::rain && !(d.insertion_rate > 0))
+    throw InputError("dem.insertion_rate", "must be > 0 for rain pouring");
+  if (!(d.max_time > 0)) throw InputError("dem.max_time", "must be > 0");
+  if (d.insertion_z_max != 0 && d.insertion_z_max <= d.insertion_z_min)
+    throw InputError("dem.insertion_z_max", "must be above dem.insertion_z_min");
+  if (!(scene.particle_particle.restitution > 0 && scene.particle_particle.restitution <= 1))
+    throw InputError("particle_particle.restitution", "must be in (0, 1]");
+  if (!(scene.particle_wall.restitution > 0 && scene.particle_wall.restitution <= 1))
+    throw InputError("particle_wall.restitution", "must be in (0, 1]");
+}
+
+}  // namespace
+
+DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress) {
+  const auto wall_clock_start = std::chrono::steady_clock::now();
+  check_inputs(scene, radii, threads);
+  const DemParameters& prm = scene.dem;
+  DemResult result;
+  DemStats& st = result.stats;
+  st.requested = static_cast<std::int64_t>(radii.size());
+
+  const WallSet walls = build_walls(scene);
+  const double r_min = *std::min_element(radii.begin(), radii.end());
+  const double r_max = *std::max_element(radii.begin(), radii.end());
+
+  // Time step.
+  st.rayleigh_time_s = dem::rayleigh_time(r_min, scene.particle_material);
+  st.dt_s = prm.dt > 0 ? prm.dt : prm.rayleigh_fraction * st.rayleigh_time_s;
+  if (st.dt_s > 0.2 * st.rayleigh_time_s)
+    st.warnings.push_back("dt = " + fmt(st.dt_s) + " s is " + fmt(st.dt_s / st.rayleigh_time_s) +
+                          " of the Rayleigh time (above 0.2: contacts may be under-resolved)");
+
+  // Insertion slab.
+  double solid_volume = 0.0;
+  for (double r : radii) solid_volume += (4.0 / 3.0) * M_PI * r * r * r;
+  const double area = M_PI * walls.radius * walls.radius;
+  const double bed_height = solid_volume / (kBedPackingFraction * area);
+  const bool rain = prm.pouring == DemParameters::Pouring::rain;
+  dem::InsertionSlab slab{prm.insertion_z_min, prm.insertion_z_max};
+  if (prm.insertion_z_max == 0) {
+    if (rain) {
+      if (slab.z_min == 0) slab.z_min = std::max(1.2 * bed_height, bed_height + 10 * r_max);
+      slab.z_max = slab.z_min + std::max(20 * r_max, 0.3 * bed_height);
+    } else {
+      slab.z_max = slab.z_min + solid_volume / (kCloudPackingFraction * area);
+    }
+    st.warnings.push_back("assumed: insertion slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
+                          " m (expected bed height " + fmt(bed_height) + " m at packing fraction " +
+                          fmt(kBedPackingFraction) + ")");
+  }
+  st.insertion_z_min = slab.z_min;
+  st.insertion_z_max = slab.z_max;
+  if (slab.z_max > walls.height)
+    st.warnings.push_back("insertion slab reaches z = " + fmt(slab.z_max) + " m, above the container height " +
+                          fmt(walls.height) + " m (the outer wall is continued upwards)");
+
+  // Stepper.
+  dem::StepperSettings settings;
+  settings.dt = st.dt_s;
+  settings.gravity = Vec3(0, 0, -prm.gravity);
+  settings.skin = prm.skin > 0 ? prm.skin : 0.25 * 2 * r_min;
+  settings.threads = threads;
+  const double fall_speed = std::sqrt(prm.initial_velocity * prm.initial_velocity + 2 * prm.gravity * slab.z_max);
+  settings.speed_limit = std::max(1.0, 4 * fall_speed);
+  const auto pp = dem::hertz_history_params(scene.particle_material, scene.particle_material, scene.particle_particle);
+  const auto pw = dem::hertz_history_params(scene.particle_material, scene.wall_material, scene.particle_wall);
+  Stepper<HertzHistory> stepper(walls, pp, pw, settings, static_cast<int>(radii.size()));
+  const double density = scene.particle_material.density;
+  Rng rng(scene.seed ^ 0x9e3779b97f4a7c15ULL);
+
+  std::size_t next = 0;  // next radius of the pool to insert
+  auto insert = [&](std::size_t count) {
+    const auto& p = stepper.particles();
+    const auto placed = dem::place_spheres(walls, p.position, p.radius, p.count, radii, next, count, slab, rng, kAttempts);
+    for (const Vec3& c : placed) stepper.add(c, Vec3(0, 0, -prm.initial_velocity), radii[next++], density);
+  };
+
+  // Rain: a batch every time a sphere released at the top of the slab has fallen through it.
+  const double slab_height = slab.z_max - slab.z_min;
+  const double v0 = prm.initial_velocity;
+  const double batch_time = prm.gravity > 0 ? (std::sqrt(v0 * v0 + 2 * prm.gravity * slab_height) - v0) / prm.gravity
+                                            : slab_height / std::max(v0, 1e-3);
+  const std::int64_t batch_steps = std::max<std::int64_t>(1, std::llround(batch_time / st.dt_s));
+  std::int64_t batches = 0;
+  if (!rain) {
+    insert(radii.size());
+    if (next < radii.size())
+      st.warnings.push_back("cloud insertion placed " + std::to_string(next) + " of " + std::to_string(radii.size()) +
+                            " spheres in the slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
+                            " m (too small for the pool); the rest were not inserted");
+  }
+  bool insertion_done = !rain;
+
+  const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / st.dt_s));
+  const std::int64_t check_steps = std::max<std::int64_t>(1, std::llround(prm.settle_hold_time / st.dt_s / 20));
+  const std::int64_t progress_steps = 1000;
+  double hold_start = -1.0;
+  for (std::int64_t s = 0; s < max_steps; ++s) {
+    if (!insertion_done && s % batch_steps == 0) {
+      const double target = prm.insertion_rate * (batches + 1) * batch_steps * st.dt_s;
+      const std::size_t want = std::min(radii.size(), static_cast<std::size_t>(std::ceil(target)));
+      if (want > next) insert(want - next);
+      ++batches;
+      insertion_done = next == radii.size();
+    }
+    stepper.step();
+    if (insertion_done && (s + 1) % check_steps == 0) {
+      const double ke = stepper.kinetic_energy() / std::max(1, stepper.size());
+      const double vmax = stepper.max_speed();
+      if (ke < prm.settle_kinetic_energy && vmax < prm.settle_max_velocity) {
+        if (hold_start < 0) hold_start = stepper.time();
+        if (stepper.time() - hold_start >= prm.settle_hold_time - 0.5 * st.dt_s) {
+          st.settled = true;
+          break;
+        }
+      } else {
+        hold_start = -1.0;
+      }
+    }
+    if (progress && (s + 1) % progress_steps == 0)
+      progress(std::llround(stepper.time() * 1e6), std::llround(prm.max_time * 1e6));
+  }
+
+  if (next < radii.size() && rain)
+    st.warnings.push_back("rain insertion placed " + std::to_string(next) + " of " + std::to_string(radii.size()) +
+                          " spheres before the time limit (rate " + fmt(prm.insertion_rate) + " /s, slab z = " +
+                          fmt(slab.z_min) + " .. " + fmt(slab.z_max) + " m)");
+  if (!st.settled)
+    st.warnings.push_back("not settled within dem.max_time = " + fmt(prm.max_time) + " s (kinetic energy per sphere " +
+                          fmt(stepper.kinetic_energy() / std::max(1, stepper.size())) + " J, max speed " +
+                          fmt(stepper.max_speed()) + " m/s)");
+  if (stepper.capped_contacts() > 0)
+    st.warnings.push_back("overlap capped at " + fmt(settings.overlap_cap) + " R* in " +
+                          std::to_string(stepper.capped_contacts()) + " contact-steps (largest overlap " +
+                          fmt(stepper.max_overlap_rel()) + " of the diameter)");
+  if (stepper.speed_limited() > 0)
+    st.warnings.push_back("speed clamped to " + fmt(settings.speed_limit) + " m/s in " +
+                          std::to_string(stepper.speed_limited()) + " sphere-steps");
+
+  stepper.compute_forces();  // final overlaps
+  const auto& p = stepper.particles();
+  result.packing.centres = p.position.leftCols(p.count);
+  result.packing.radii = p.radius.head(p.count);
+  st.inserted = p.count;
+  st.steps = stepper.steps();
+  st.physical_time_s = stepper.time();
+  st.max_overlap_rel = stepper.max_overlap_rel();
+  st.final_max_overlap_rel = stepper.current_max_overlap_rel();
+  st.final_kinetic_energy = stepper.kinetic_energy();
+  st.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_clock_start).count();
+  st.per_particle_step_s = stepper.particle_steps() > 0 ? st.pack_s / stepper.particle_steps() : 0.0;
+  if (progress) progress(std::llround(prm.max_time * 1e6), std::llround(prm.max_time * 1e6));
+  return result;
+}
+
+}  // namespace packbed

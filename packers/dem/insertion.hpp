@@ -1,0 +1,27 @@
+#pragma once
+// Inserting spheres without overlap: random positions in a slab of the container (the disk shrunk by
+// each sphere's radius, z in [z_min + r, z_max - r]), accepted when the walls admit the sphere and it
+// overlaps no sphere already present. Used for both pouring protocols: a steady rain (a batch every
+// time the previous batch has fallen through the slab) and a cloud (the whole pool at once).
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "core/vec.hpp"
+#include "geometry/wall_set.hpp"
+
+namespace packbed::dem {
+
+struct InsertionSlab {
+  double z_min = 0.0, z_max = 0.0;  // [m]
+};
+
+// Places radii[first], radii[first+1], ... in order until one cannot be placed in `attempts` tries
+// or `count` are placed (order kept, so the pool is consumed exactly as drawn). Existing spheres are
+// the first n columns of x / radius. Returns the accepted centres.
+std::vector<Vec3> place_spheres(const WallSet& walls, const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius,
+                                int n, const std::vector<double>& radii, std::size_t first, std::size_t count,
+                                const InsertionSlab& slab, Rng& rng, int attempts);
+
+}  // namespace packbed::dem

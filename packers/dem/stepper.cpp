@@ -1,0 +1,296 @@
+#include "packers/dem/stepper.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "geometry/wall.hpp"
+
+namespace packbed::dem {
+namespace {
+
+// Per-thread tallies, padded so that threads do not share a cache line.
+struct alignas(64) ThreadTally {
+  double max_overlap_rel = 0.0;
+  double max_displacement2 = 0.0;
+  std::int64_t capped = 0, limited = 0;
+  int pairs = 0, walls = 0;
+  int first_bad = -1;
+};
+
+}  // namespace
+
+template <class Model>
+Stepper<Model>::Stepper(WallSet walls, const Params& particle_particle, const Params& particle_wall,
+                        const StepperSettings& settings, int capacity)
+    : walls_(std::move(walls)), pp_(particle_particle), pw_(particle_wall), settings_(settings) {
+  threads_ = std::max(1, settings.threads);
+  p_.reserve(capacity);
+  reference_position_.setZero(3, capacity);
+  if (threads_ > 1) {
+    thread_force_.assign(threads_, Eigen::Matrix3Xd::Zero(3, capacity));
+    thread_torque_.assign(threads_, Eigen::Matrix3Xd::Zero(3, capacity));
+  }
+}
+
+template <class Model>
+int Stepper<Model>::add(const Vec3& x, const Vec3& v, double radius, double density) {
+  if (p_.count >= p_.capacity()) throw std::runtime_error("DEM stepper: more spheres than its capacity");
+  const int i = p_.count++;
+  const double mass = density * (4.0 / 3.0) * M_PI * radius * radius * radius;
+  p_.position.col(i) = x;
+  p_.velocity.col(i) = v;
+  p_.angular_velocity.col(i).setZero();
+  p_.radius[i] = radius;
+  p_.mass[i] = mass;
+  p_.inv_mass[i] = 1.0 / mass;
+  p_.inv_inertia[i] = 1.0 / (0.4 * mass * radius * radius);
+  // Until the next force evaluation the newcomer feels gravity only; the others keep their forces.
+  p_.force.col(i) = mass * settings_.gravity;
+  p_.torque.col(i).setZero();
+  needs_rebuild_ = true;
+  return i;
+}
+
+template <class Model>
+void Stepper<Model>::rebuild() {
+  const int n = p_.count;
+  CompressedRows pairs, wall_rows;
+  build_pair_list(p_.position, p_.radius, n, settings_.skin, threads_, pairs);
+  build_wall_list(walls_, p_.position, p_.radius, n, settings_.skin, threads_, wall_rows);
+  std::vector<History> pair_history, wall_history;
+  carry_history(pairs_, pair_history_, pairs, pair_history);
+  carry_history(wall_rows_, wall_history_, wall_rows, wall_history);
+  pairs_ = std::move(pairs);
+  wall_rows_ = std::move(wall_rows);
+  pair_history_ = std::move(pair_history);
+  wall_history_ = std::move(wall_history);
+  reference_position_.leftCols(n) = p_.position.leftCols(n);
+  max_displacement2_ = 0.0;
+  needs_rebuild_ = false;
+  ++rebuilds_;
+}
+
+template <class Model>
+void Stepper<Model>::compute_forces() {
+  evaluate_forces(0.0);
+}
+
+template <class Model>
+void Stepper<Model>::evaluate_forces(double history_dt) {
+  if (needs_rebuild_) rebuild();
+  const int n = p_.count, nt = threads_;
+  std::vector<ThreadTally> tally(nt);
+  const double cap = settings_.overlap_cap;
+  const Vec3 g = settings_.gravity;
+  const Eigen::Matrix3Xd& x = p_.position;
+  const Eigen::Matrix3Xd& v = p_.velocity;
+  const Eigen::Matrix3Xd& w = p_.angular_velocity;
+  const Eigen::VectorXd& r = p_.radius;
+  const Eigen::VectorXd& m = p_.mass;
+  const std::int32_t* pair_offsets = pairs_.offsets.data();
+  const std::int32_t* partners = pairs_.partners.data();
+  const std::int32_t* wall_offsets = wall_rows_.offsets.data();
+  const std::int32_t* wall_ids = wall_rows_.partners.data();
+  History* pair_history = pair_history_.data();
+  History* wall_history = wall_history_.data();
+
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    Eigen::Matrix3Xd& force = nt == 1 ? p_.force : thread_force_[t];
+    Eigen::Matrix3Xd& torque = nt == 1 ? p_.torque : thread_torque_[t];
+    force.leftCols(n).setZero();
+    torque.leftCols(n).setZero();
+    ThreadTally s;
+    // Each thread writes only into its own buffer (own spheres and their partners alike).
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const Vec3 xi = x.col(i), vi = v.col(i), wi = w.col(i);
+      const double ri = r[i], mi = m[i];
+      Vec3 fi = mi * g;
+      Vec3 ti = Vec3::Zero();
+      for (std::int32_t k = pair_offsets[i]; k < pair_offsets[i + 1]; ++k) {
+        const std::int32_t j = partners[k];
+        const Vec3 d = xi - x.col(j);
+        const double rj = r[j], rsum = ri + rj;
+        const double dist2 = d.squaredNorm();
+        if (dist2 >= rsum * rsum) {
+          pair_history[k].setZero();  // contact open: history dropped
+          continue;
+        }
+        const double dist = std::sqrt(dist2);
+        ContactGeometry geo;
+        // Coincident centres (only in a forced huge-overlap case): push apart along +z, by id order.
+        geo.normal = dist > 0 ? Vec3(d / dist) : Vec3(0, 0, 1);
+        const double overlap = rsum - dist;
+        geo.r_eff = ri * rj / rsum;
+        const double mj = m[j];
+        geo.m_eff = mi * mj / (mi + mj);
+        const double limit = cap * geo.r_eff;
+        if (overlap > limit) {
+          geo.overlap = limit;
+          ++s.capped;
+        } else {
+          geo.overlap = overlap;
+        }
+        s.max_overlap_rel = std::max(s.max_overlap_rel, overlap / (2 * std::min(ri, rj)));
+        const double ci = ri - 0.5 * geo.overlap, cj = rj - 0.5 * geo.overlap;
+        const auto res = Model::evaluate(pp_, geo, vi - v.col(j), ci * wi + cj * w.col(j),
+                                         pair_history[k], history_dt);
+        fi += res.force;
+        force.col(j) -= res.force;
+        const Vec3 arm_free = geo.normal.cross(res.tangential);
+        ti -= ci * arm_free;
+        torque.col(j) -= cj * arm_free;
+        ++s.pairs;
+      }
+      for (std::int32_t k = wall_offsets[i]; k < wall_offsets[i + 1]; ++k) {
+        const WallPoint wp = closest_point(walls_.walls[wall_ids[k]], xi);
+        const double overlap = ri - wp.distance;
+        if (overlap <= 0) {
+          wall_history[k].setZero();
+          continue;
+        }
+        ContactGeometry geo;
+        geo.normal = wp.normal;
+        geo.r_eff = ri;
+        geo.m_eff = mi;
+        const double limit = cap * ri;
+        if (overlap > limit) {
+          geo.overlap = limit;
+          ++s.capped;
+        } else {
+          geo.overlap = overlap;
+        }
+        s.max_overlap_rel = std::max(s.max_overlap_rel, overlap / (2 * ri));
+        const double ci = ri - 0.5 * geo.overlap;
+        const auto res = Model::evaluate(pw_, geo, vi, ci * wi, wall_history[k], history_dt);
+        fi += res.force;
+        ti -= ci * geo.normal.cross(res.tangential);
+        ++s.walls;
+      }
+      force.col(i) += fi;
+      torque.col(i) += ti;
+    }
+    tally[t] = s;
+    if (nt > 1) {
+      // Sum the buffers in thread order: reproducible for a given thread count.
+#pragma omp for schedule(static)
+      for (int i = 0; i < n; ++i) {
+        Vec3 f = thread_force_[0].col(i), tq = thread_torque_[0].col(i);
+        for (int u = 1; u < team; ++u) {
+          f += thread_force_[u].col(i);
+          tq += thread_torque_[u].col(i);
+        }
+        p_.force.col(i) = f;
+        p_.torque.col(i) = tq;
+      }
+    }
+  }
+  current_max_overlap_rel_ = 0.0;
+  touching_pairs_ = touching_walls_ = 0;
+  for (const ThreadTally& s : tally) {
+    current_max_overlap_rel_ = std::max(current_max_overlap_rel_, s.max_overlap_rel);
+    capped_contacts_ += s.capped;
+    touching_pairs_ += s.pairs;
+    touching_walls_ += s.walls;
+  }
+  max_overlap_rel_ = std::max(max_overlap_rel_, current_max_overlap_rel_);
+  forces_valid_ = true;
+}
+
+template <class Model>
+void Stepper<Model>::kick_drift() {
+  const int n = p_.count, nt = threads_;
+  const double dt = settings_.dt, half = 0.5 * dt;
+  std::vector<ThreadTally> tally(nt);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    double worst = 0.0;
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      p_.velocity.col(i) += (half * p_.inv_mass[i]) * p_.force.col(i);
+      p_.angular_velocity.col(i) += (half * p_.inv_inertia[i]) * p_.torque.col(i);
+      p_.position.col(i) += dt * p_.velocity.col(i);
+      worst = std::max(worst, (p_.position.col(i) - reference_position_.col(i)).squaredNorm());
+    }
+    tally[omp_get_thread_num()].max_displacement2 = worst;
+  }
+  for (const ThreadTally& s : tally) max_displacement2_ = std::max(max_displacement2_, s.max_displacement2);
+  const double half_skin = 0.5 * settings_.skin;
+  if (max_displacement2_ > half_skin * half_skin) needs_rebuild_ = true;
+}
+
+template <class Model>
+void Stepper<Model>::kick() {
+  const int n = p_.count, nt = threads_;
+  const double half = 0.5 * settings_.dt, vmax = settings_.speed_limit;
+  const bool limit_speed = std::isfinite(vmax);
+  std::vector<ThreadTally> tally(nt);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    ThreadTally s;
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      p_.velocity.col(i) += (half * p_.inv_mass[i]) * p_.force.col(i);
+      p_.angular_velocity.col(i) += (half * p_.inv_inertia[i]) * p_.torque.col(i);
+      const double probe = p_.position.col(i).sum() + p_.velocity.col(i).sum() + p_.angular_velocity.col(i).sum();
+      if (!std::isfinite(probe) && s.first_bad < 0) s.first_bad = i;
+      if (limit_speed) {
+        const double speed2 = p_.velocity.col(i).squaredNorm();
+        if (speed2 > vmax * vmax) {
+          p_.velocity.col(i) *= vmax / std::sqrt(speed2);
+          ++s.limited;
+        }
+      }
+    }
+    tally[omp_get_thread_num()] = s;
+  }
+  for (const ThreadTally& s : tally) {
+    speed_limited_ += s.limited;
+    if (s.first_bad >= 0) {
+      const int i = s.first_bad;
+      std::ostringstream msg;
+      msg << "DEM: non-finite state of particle " << i << " at step " << steps_ + 1 << " (t = " << time_
+          << " s): x = (" << p_.position.col(i).transpose() << "), v = (" << p_.velocity.col(i).transpose()
+          << "), radius = " << p_.radius[i] << "; the time step may be too large for the material";
+      throw std::runtime_error(msg.str());
+    }
+  }
+}
+
+template <class Model>
+void Stepper<Model>::step() {
+  // Setup evaluation, as LIGGGHTS does before the first step: forces without advancing history.
+  if (!forces_valid_) evaluate_forces(0.0);
+  kick_drift();
+  evaluate_forces(settings_.dt);
+  kick();
+  time_ += settings_.dt;
+  ++steps_;
+  particle_steps_ += p_.count;
+}
+
+template <class Model>
+double Stepper<Model>::kinetic_energy() const {
+  double e = 0.0;
+  for (int i = 0; i < p_.count; ++i)
+    e += 0.5 * p_.mass[i] * p_.velocity.col(i).squaredNorm() +
+         0.5 / p_.inv_inertia[i] * p_.angular_velocity.col(i).squaredNorm();
+  return e;
+}
+
+template <class Model>
+double Stepper<Model>::max_speed() const {
+  double v2 = 0.0;
+  for (int i = 0; i < p_.count; ++i) v2 = std::max(v2, p_.velocity.col(i).squaredNorm());
+  return std::sqrt(v2);
+}
+
+template class Stepper<HertzHistory>;
+
+}  // namespace packbed::dem
