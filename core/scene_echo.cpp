@@ -74,12 +74,12 @@ std::string to_toml(const Scene& s) {
     << "\nheight = " << format_double(s.container.height) << "\n";
 
   o << "\n[inserts]\ncount = " << s.inserts.count << "\nthickness = " << format_double(s.inserts.thickness)
-    << "\nheight = " << format_double(s.inserts.height) << "\n";
+    << "\nheight = " << format_double(s.inserts.height) << "  # 0 = container height\n";
   if (!s.inserts.radii.empty()) o << "radii = " << array(s.inserts.radii) << "\n";
 
   o << "\n[plates]\ncount = " << s.plates.count << "\nthickness = " << format_double(s.plates.thickness)
     << "\ninner_radius = " << format_double(s.plates.inner_radius) << "\nheight = " << format_double(s.plates.height)
-    << "\n";
+    << "  # 0 = container height\n";
   if (!s.plates.angles.empty()) o << "angles = " << array(s.plates.angles) << "  # rad\n";
 
   o << "\n[particles]\nbasis = \"" << basis_name(s.sizes.basis) << "\"\nsizes = [\n";
@@ -97,24 +97,24 @@ std::string to_toml(const Scene& s) {
   contact_toml(o, "contact.particle_wall", s.particle_wall);
 
   const DemParameters& d = s.dem;
-  o << "\n[dem]\ndt = " << format_double(d.dt) << "\nrayleigh_fraction = " << format_double(d.rayleigh_fraction)
+  o << "\n[dem]\ndt = " << format_double(d.dt) << "  # s; 0 = rayleigh_fraction x Rayleigh time\nrayleigh_fraction = " << format_double(d.rayleigh_fraction)
     << "\npouring = \"" << pouring_name(d.pouring) << "\"\ninsertion_rate = " << format_double(d.insertion_rate)
     << "\ninsertion_z_min = " << format_double(d.insertion_z_min)
-    << "\ninsertion_z_max = " << format_double(d.insertion_z_max)
+    << "\ninsertion_z_max = " << format_double(d.insertion_z_max) << "  # both 0 = above the expected bed"
     << "\ninitial_velocity = " << format_double(d.initial_velocity)
     << "\nsettle_kinetic_energy = " << format_double(d.settle_kinetic_energy)
     << "\nsettle_max_velocity = " << format_double(d.settle_max_velocity)
     << "\nsettle_hold_time = " << format_double(d.settle_hold_time) << "\nmax_time = " << format_double(d.max_time)
-    << "\nskin = " << format_double(d.skin) << "\ngravity = " << format_double(d.gravity) << "\n";
+    << "\nskin = " << format_double(d.skin) << "  # 0 = 0.25 x smallest diameter" << "\ngravity = " << format_double(d.gravity) << "\n";
 
   o << "\n[drop]\ntolerance = " << format_double(s.drop.tolerance)
     << "\nmax_events_per_sphere = " << s.drop.max_events_per_sphere << "\nmax_redrops = " << s.drop.max_redrops
-    << "\nrelease_height = " << format_double(s.drop.release_height) << "\n";
+    << "\nrelease_height = " << format_double(s.drop.release_height) << "  # 0 = largest diameter\n";
 
   const AnalysisParameters& a = s.analysis;
   o << "\n[analysis]\nporosity_method = \"" << porosity_method_name(a.porosity_method)
     << "\"\nwindow_height = " << format_double(a.window_height) << "\nwindow_count = " << a.window_count
-    << "\nmc_points = " << a.mc_points << "\nprofile_bin = " << format_double(a.profile_bin)
+    << "\nmc_points = " << a.mc_points << "\nprofile_bin = " << format_double(a.profile_bin) << "  # 0 = mean diameter / 40"
     << "\nexclude_inaccessible = " << (a.exclude_inaccessible ? "true" : "false") << "\n";
   return o.str();
 }

@@ -1,0 +1,136 @@
+#include <catch2/catch.hpp>
+#include <fstream>
+
+#include "core/input_error.hpp"
+#include "core/presets.hpp"
+#include "core/scene_echo.hpp"
+#include "core/scene_file.hpp"
+#include "core/scene_resolve.hpp"
+
+using namespace packbed;
+
+namespace {
+
+// Scenes compared on everything the user can set: the JSON echo without resolution's notes.
+nlohmann::json inputs(const Scene& s) {
+  nlohmann::json j = to_json(s);
+  j.erase("assumptions");
+  j.erase("warnings");
+  return j;
+}
+
+std::string error_of(const std::string& toml) {
+  try {
+    parse_scene_toml(toml, "test.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("load -> echo -> load gives the same scene for every preset", "[unit]") {
+  for (const std::string& name : preset_names()) {
+    INFO(name);
+    const Scene resolved = resolve(preset_scene(name));
+    const std::string text = to_toml(resolved);
+    const Scene reloaded = parse_scene_toml(text, "echo.toml");
+    CHECK(inputs(reloaded) == inputs(resolved));
+    const Scene reresolved = resolve(reloaded);
+    CHECK(inputs(reresolved) == inputs(resolved));
+    // Field-by-field spot checks, independent of the JSON writer.
+    CHECK(reloaded.inserts.radii == resolved.inserts.radii);
+    CHECK(reloaded.plates.angles == resolved.plates.angles);
+    CHECK(reloaded.dem.dt == resolved.dem.dt);
+    CHECK(reloaded.sizes.classes.size() == resolved.sizes.classes.size());
+    CHECK(reloaded.particle_wall.friction == resolved.particle_wall.friction);
+  }
+}
+
+TEST_CASE("a scene in millimetres reads as metres", "[unit]") {
+  const Scene s = parse_scene_toml(R"(
+units = "mm"
+seed = 7
+[container]
+diameter = 45
+height = 100
+[inserts]
+count = 1
+thickness = 1
+[particles]
+basis = "number"
+sizes = [{diameter = 3, fraction = 0.5}, {diameter = 4, fraction = 0.5}]
+fill_height = 30
+[materials.particle]
+material = "polypropylene"
+[contact.particle_wall]
+friction = 0.9
+)",
+                                   "mm.toml");
+  CHECK(s.container.diameter == Approx(0.045));
+  CHECK(s.container.height == Approx(0.100));
+  CHECK(s.inserts.thickness == Approx(0.001));
+  CHECK(s.sizes.classes[1].diameter == Approx(0.004));
+  CHECK(s.sizes.basis == SizeDistribution::Basis::number);
+  CHECK(*s.amount.fill_height == Approx(0.030));
+  CHECK_FALSE(s.amount.count);
+  CHECK(s.particle_material.name == "polypropylene");
+  CHECK(s.particle_material.poisson_ratio == 0.42);
+  CHECK(s.particle_material.density == 946);
+  CHECK(s.wall_material.name == "glass");
+  CHECK(s.particle_wall.friction == 0.9);
+  CHECK(s.seed == 7);
+  // And the round trip holds for it too (echo is in metres).
+  const Scene r = resolve(s);
+  CHECK(inputs(resolve(parse_scene_toml(to_toml(r), "echo.toml"))) == inputs(r));
+}
+
+TEST_CASE("unknown keys are named in full with a suggestion", "[unit]") {
+  CHECK_THAT(error_of("[container]\ndiamter = 0.1\n"),
+             Catch::Contains("container.diamter") && Catch::Contains("did you mean 'diameter'?") &&
+                 Catch::Contains("test.toml:2"));
+  CHECK_THAT(error_of("[particles]\nsizes = [{diameter = 0.003, fractoin = 1.0}]\n"),
+             Catch::Contains("particles.sizes[0].fractoin") && Catch::Contains("did you mean 'fraction'?"));
+  CHECK_THAT(error_of("[materials.wal]\ndensity = 1.0\n"),
+             Catch::Contains("materials.wal") && Catch::Contains("did you mean 'wall'?"));
+  // Nothing close: no suggestion.
+  const std::string far = error_of("zzzzzzzzzz = 1\n");
+  CHECK_THAT(far, Catch::Contains("zzzzzzzzzz: unknown key"));
+  CHECK_THAT(far, !Catch::Contains("did you mean"));
+}
+
+TEST_CASE("syntax, type and choice errors", "[unit]") {
+  CHECK_THAT(error_of("[container]\ndiameter = 0.1\nheight = = 3\n"), Catch::Contains("line 3"));
+  CHECK_THAT(error_of("[container]\ndiameter = \"wide\"\n"),
+             Catch::Contains("container.diameter") && Catch::Contains("expected a number"));
+  CHECK_THAT(error_of("[inserts]\ncount = 2.5\n"), Catch::Contains("inserts.count: expected an integer"));
+  CHECK_THAT(error_of("units = \"inch\"\n"), Catch::Contains("units") && Catch::Contains("'mm'"));
+  CHECK_THAT(error_of("[materials.particle]\nmaterial = \"steel\"\n"),
+             Catch::Contains("materials.particle.material") && Catch::Contains("glass, polypropylene"));
+  CHECK_THAT(error_of("seed = -1\n"), Catch::Contains("seed: must not be negative"));
+}
+
+TEST_CASE("unreadable scene file names the path", "[unit]") {
+  const std::string path = "/nonexistent/dir/scene.toml";
+  try {
+    load_scene_file(path);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.key() == path);
+  }
+}
+
+TEST_CASE("edit distance", "[unit]") {
+  CHECK(edit_distance("diamter", "diameter") == 1);
+  CHECK(edit_distance("", "abc") == 3);
+  CHECK(edit_distance("kitten", "sitting") == 3);
+}
+
+TEST_CASE("format_double reads back exactly", "[unit]") {
+  for (double v : {0.1, 1.0 / 3, 1e8, 0.12, 5.053459824511803e-06, 0.0, -2.5, 40000.0}) {
+    const std::string s = format_double(v);
+    CHECK(std::stod(s) == v);
+    CHECK(s.find_first_of(".e") != std::string::npos);
+  }
+}
