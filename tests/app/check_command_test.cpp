@@ -1,0 +1,150 @@
+// The real `packbed` binary on bad input: one clear error naming the key, exit code 2, no output.
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using Catch::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+fs::path scratch() {
+  const fs::path dir = fs::temp_directory_path() / ("packbed_app_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Run run(const std::string& args) {
+  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
+  const std::string command = std::string("'") + PACKBED_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
+                              err.string() + "'";
+  const int status = std::system(command.c_str());
+  Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::string scene_file(const std::string& name, const std::string& text) {
+  const fs::path p = scratch() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+// Runs `packbed check ARGS --out DIR` expecting the input error: exit 2, one line naming `key`, no DIR.
+Run expect_input_error(const std::string& args, const std::string& key) {
+  const fs::path out_dir = scratch() / "must_not_exist";
+  fs::remove_all(out_dir);
+  const Run r = run("check " + args + " --out '" + out_dir.string() + "'");
+  INFO(r.err);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::StartsWith("packbed: error: ") && Contains(key));
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(r.out.empty());
+  CHECK_FALSE(fs::exists(out_dir));
+  return r;
+}
+
+// The echo without its "# assumed:" lines: on reload nothing is assumed any more, every value is given.
+std::string without_notes(const std::string& toml) {
+  std::istringstream in(toml);
+  std::string line, kept;
+  while (std::getline(in, line))
+    if (line.rfind("# assumed:", 0) != 0) kept += line + "\n";
+  return kept;
+}
+
+}  // namespace
+
+TEST_CASE("check: unknown key, with did-you-mean", "[unit]") {
+  const std::string f = scene_file("typo.toml", "[particles]\ndiameter = 0.003\n[container]\ndiamter = 0.1\n");
+  const Run r = expect_input_error("--scene '" + f + "'", "container.diamter");
+  CHECK_THAT(r.err, Contains("did you mean 'diameter'?"));
+}
+
+TEST_CASE("check: negative particle size", "[unit]") {
+  expect_input_error("--preset a --particle-diameter=-0.003", "particles.sizes[0].diameter");
+  const std::string f = scene_file("neg.toml", "[particles]\nsizes = [{diameter = 0.003, fraction = 0.5},"
+                                               " {diameter = -0.002, fraction = 0.5}]\n");
+  expect_input_error("--scene '" + f + "'", "particles.sizes[1].diameter");
+}
+
+TEST_CASE("check: wall thickness not below the gap", "[unit]") {
+  const Run r = expect_input_error("--preset d --inserts 7 --wall-thickness 0.01", "inserts.thickness");
+  CHECK_THAT(r.err, Contains("leaves no gap"));
+}
+
+TEST_CASE("check: inserts outside the container", "[unit]") {
+  const std::string f = scene_file("outside.toml", "[particles]\ndiameter = 0.003\n"
+                                                   "[inserts]\ncount = 2\nradii = [0.02, 0.065]\n");
+  const Run r = expect_input_error("--scene '" + f + "'", "inserts.radii[1]");
+  CHECK_THAT(r.err, Contains("outside the container"));
+}
+
+TEST_CASE("check: more plates than fit", "[unit]") {
+  expect_input_error("--preset f --plates 200 --wall-thickness 0.002", "plates.count");
+}
+
+TEST_CASE("check: particle larger than every cell", "[unit]") {
+  const Run r = expect_input_error("--preset a --inserts 7 --particle-diameter 0.01", "particles.sizes");
+  CHECK_THAT(r.err, Contains("fits into no cell"));
+  // Some cells too narrow but others fine: a warning naming them, and success.
+  const Run ok = run("check --preset g --inserts 6 --plates 16");
+  CHECK(ok.code == 0);
+  CHECK_THAT(ok.err, Contains("warning") && Contains("annulus 1 / sector 1"));
+}
+
+TEST_CASE("check: mass fractions that do not sum to 1", "[unit]") {
+  const std::string f = scene_file("fractions.toml", "[particles]\nsizes = [{diameter = 0.003, fraction = 0.5},"
+                                                     " {diameter = 0.002, fraction = 0.4}]\n");
+  const Run r = expect_input_error("--scene '" + f + "'", "particles.sizes");
+  CHECK_THAT(r.err, Contains("sum to 0.9"));
+}
+
+TEST_CASE("check: unreadable scene file", "[unit]") {
+  expect_input_error("--scene /nonexistent/scene.toml", "/nonexistent/scene.toml");
+  expect_input_error("--scene '" + scratch().string() + "'", "cannot read scene file");
+}
+
+TEST_CASE("check: bad option values and unknown presets", "[unit]") {
+  expect_input_error("--preset z", "unknown preset 'z'");
+  expect_input_error("--inserts many", "--inserts");
+  expect_input_error("--material steel", "--material");
+}
+
+TEST_CASE("check echoes a re-loadable resolved scene and writes it with --out", "[unit]") {
+  const fs::path out_dir = scratch() / "echo";
+  fs::remove_all(out_dir);
+  const Run a = run("check --preset b --seed 5 --out '" + out_dir.string() + "'");
+  REQUIRE(a.code == 0);
+  CHECK_THAT(a.out, Contains("seed = 5") && Contains("radii = ["));
+  CHECK(slurp(out_dir / "scene.toml") == a.out);
+  CHECK(fs::exists(out_dir / "scene.json"));
+  // The echo reloads to itself, and the preset file is the preset.
+  const Run b = run("check --scene '" + (out_dir / "scene.toml").string() + "'");
+  REQUIRE(b.code == 0);
+  CHECK(a.out.find("# assumed:") != std::string::npos);
+  CHECK(without_notes(b.out) == without_notes(a.out));
+  const Run file = run(std::string("check --scene '") + PACKBED_SOURCE_DIR + "/data/presets/b.toml'");
+  const Run preset = run("check --preset b");
+  CHECK(file.code == 0);
+  CHECK(file.out == preset.out);
+  fs::remove_all(out_dir);
+}
