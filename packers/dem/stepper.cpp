@@ -138,7 +138,9 @@ void Stepper<Model>::evaluate_forces(double history_dt) {
           geo.overlap = overlap;
         }
         s.max_overlap_rel = std::max(s.max_overlap_rel, overlap / (2 * std::min(ri, rj)));
-        const double ci = ri - 0.5 * geo.overlap, cj = rj - 0.5 * geo.overlap;
+        // Lever arms from the true overlap so that c_i + c_j = |x_i - x_j|: with the torques below
+        // the pair then conserves angular momentum exactly, capped or not.
+        const double ci = ri - 0.5 * overlap, cj = rj - 0.5 * overlap;
         const auto res = Model::evaluate(pp_, geo, vi - v.col(j), ci * wi + cj * w.col(j),
                                          pair_history[k], history_dt);
         fi += res.force;
@@ -167,7 +169,7 @@ void Stepper<Model>::evaluate_forces(double history_dt) {
           geo.overlap = overlap;
         }
         s.max_overlap_rel = std::max(s.max_overlap_rel, overlap / (2 * ri));
-        const double ci = ri - 0.5 * geo.overlap;
+        const double ci = std::max(0.0, ri - 0.5 * overlap);
         const auto res = Model::evaluate(pw_, geo, vi, ci * wi, wall_history[k], history_dt);
         fi += res.force;
         ti -= ci * geo.normal.cross(res.tangential);

@@ -3,6 +3,8 @@
 // the spring displacement xi accumulates the relative surface velocity, is projected onto the current
 // tangent plane every step, F_t = -k_t xi; when |F_t| > mu F_n the force is scaled onto the cone, the
 // displacement is reset to xi = -F_t / k_t, and no tangential damping is added in that step.
+// While sticking, the damping -gamma_t v_t is added after the cone test and is not capped (LIGGGHTS
+// does the same), so |F_t| may exceed mu F_n briefly when a contact is born with a large slip speed.
 #include <cmath>
 
 #include "packers/dem/contact/contact_geometry.hpp"
