@@ -11,9 +11,11 @@ namespace {
 
 // A wedge cell in its own frame: the bounding plates' centre-lines at angles 0 and 2*alpha, each plate
 // the solid {u >= inner, |v| <= h} in its (u along, v across) frame, clipped to the annulus [a, b].
-// Plates farther round are never nearer: the distance from a point on a circle to a plate grows with
-// the angle between them (0..pi), and inside the wedge their material lies within the two bounding
-// plates (sin grows on [0, pi/2], and beyond it u < 0 <= inner).
+// On the circle of radius rho a plate covers the arc [-beta, beta] about its centre-line (beta <= pi/2,
+// see wedge_area), so any other plate's arc can reach into the wedge only through one of its ends and
+// no farther than the bounding plate there: the bounding plates alone shape the cell, for any plate
+// angles. Likewise the distance from a point to a plate grows with the angle between them (0..pi), so
+// no other plate is nearer than the nearer bounding plate.
 struct Wedge {
   double alpha, h, inner, a, b;
 };
@@ -164,6 +166,34 @@ bool contains(const RegionCell& cell, double x, double y) {
     if (u >= cell.plate_inner_radius && v <= cell.half_thickness) return false;
   }
   return true;
+}
+
+int locate(const std::vector<RegionCell>& cells, double x, double y) {
+  const double rho = std::hypot(x, y);
+  for (std::size_t i = 0, j; i < cells.size(); i = j) {
+    j = i + 1;
+    while (j < cells.size() && cells[j].annulus == cells[i].annulus) ++j;
+    if (rho < cells[i].r_min || rho > cells[i].r_max) continue;
+    std::size_t k = i;
+    if (cells[i].split) {  // sectors of an annulus are in increasing theta_min, starting at cells[i]
+      double psi = std::fmod(std::atan2(y, x) - cells[i].theta_min, 2 * M_PI);
+      if (psi < 0) psi += 2 * M_PI;
+      const double phi = cells[i].theta_min + psi;
+      const auto first = cells.begin() + static_cast<std::ptrdiff_t>(i), last = cells.begin() + static_cast<std::ptrdiff_t>(j);
+      k = static_cast<std::size_t>(
+          std::upper_bound(first, last, phi, [](double v, const RegionCell& c) { return v < c.theta_min; }) -
+          cells.begin() - 1);
+    }
+    return contains(cells[k], x, y) ? static_cast<int>(k) : -1;
+  }
+  return -1;
+}
+
+double wall_area(const Scene& scene) {
+  const double face = outer_face_radius(scene);
+  double free = 0;
+  for (const RegionCell& c : region_cells(scene)) free += c.area;
+  return M_PI * face * face - free;
 }
 
 std::vector<std::string> inaccessible_cells(const std::vector<RegionCell>& cells, double radius) {

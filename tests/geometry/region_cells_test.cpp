@@ -75,6 +75,7 @@ TEST_CASE("region cells: areas sum to the container minus the walls", "[unit]") 
     const double face = outer_face_radius(c.scene);
     const double expected = M_PI * face * face - wall_area_by_hand(c.scene);
     CHECK(std::abs(total_area(cells) - expected) < 1e-12 * face * face);
+    CHECK(std::abs(wall_area(c.scene) - wall_area_by_hand(c.scene)) < 1e-12 * face * face);
     for (const RegionCell& cell : cells) CHECK(cell.area > 0);
   }
 }
@@ -158,9 +159,33 @@ TEST_CASE("region cells: area of each cell vs Monte Carlo through contains (4 si
     for (const RegionCell& c : region_cells(s)) check_area_by_monte_carlo(c, rng, 20000);
 }
 
+namespace {
+
+// Plates at unequal angles not starting at +x, one wedge wider than pi.
+Scene uneven_plates() {
+  Scene s = resolved_scene(0.12, 1, 0.002, 3, 0.004, 0.0);
+  s.plates.angles = {0.4, 1.3, 2.9};
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("region cells: uneven plate angles (a wedge wider than pi)", "[unit]") {
+  const Scene s = uneven_plates();
+  const std::vector<RegionCell> cells = region_cells(s);
+  REQUIRE(cells.size() == 6);
+  CHECK(cells[2].theta_max - cells[2].theta_min == Approx(2 * M_PI - 2.5).epsilon(1e-15));
+  const double face = outer_face_radius(s);
+  // Three plates from the axis: their material inside the disk overlaps pairwise near the axis, so
+  // compare with Monte Carlo over the wall solids (the partition test below) and per cell here.
+  Rng rng(23);
+  for (const RegionCell& c : cells) check_area_by_monte_carlo(c, rng, 40000);
+  CHECK(total_area(cells) < M_PI * face * face);
+}
+
 TEST_CASE("region cells partition the free cross-section (cells vs wall solids)", "[unit]") {
   Rng rng(22);
-  const Scene scenes[] = {resolved_scene(0.12, 3, 0.001, 16, 0.002), resolved_scene(0.12, 1, 0.002, 7, 0.003, 0.004),
+  const Scene scenes[] = {uneven_plates(), resolved_scene(0.12, 3, 0.001, 16, 0.002), resolved_scene(0.12, 1, 0.002, 7, 0.003, 0.004),
                           resolved_scene(0.12, 6, 0.0, 3, 0.0), resolved_scene(0.12, 2, 0.001, 2, 0.003, 0.03)};
   for (const Scene& s : scenes) {
     const std::vector<RegionCell> cells = region_cells(s);
@@ -173,8 +198,10 @@ TEST_CASE("region cells partition the free cross-section (cells vs wall solids)"
       const Vec3 p(x, y, s.container.height / 2);
       bool in_wall = false;
       for (std::size_t w = 2; w < walls.walls.size(); ++w) in_wall = in_wall || test::inside_solid(walls.walls[w], p, 0);
-      int owners = 0;
-      for (const RegionCell& c : cells) owners += contains(c, x, y);
+      int owners = 0, owner = -1;
+      for (std::size_t c = 0; c < cells.size(); ++c)
+        if (contains(cells[c], x, y)) ++owners, owner = static_cast<int>(c);
+      CHECK(locate(cells, x, y) == owner);
       INFO("point " << x << ", " << y << (in_wall ? " in a wall" : " free"));
       CHECK(owners == (in_wall ? 0 : 1));
       free += !in_wall;
@@ -185,7 +212,7 @@ TEST_CASE("region cells partition the free cross-section (cells vs wall solids)"
 }
 
 TEST_CASE("region cells: max_radius vs brute-force search over centres in the cell", "[unit]") {
-  const Scene scenes[] = {resolved_scene(0.12, 3, 0.001, 16, 0.001), resolved_scene(0.12, 1, 0.002, 5, 0.003, 0.004),
+  const Scene scenes[] = {uneven_plates(), resolved_scene(0.12, 3, 0.001, 16, 0.001), resolved_scene(0.12, 1, 0.002, 5, 0.003, 0.004),
                           resolved_scene(0.12, 0, 0.0, 1, 0.004, 0.01), resolved_scene(0.12, 2, 0.0, 3, 0.002, 0.025),
                           resolved_scene(0.12, 6, 0.001, 2, 0.002),
                           // plates far off the axis: the best sphere touches their inner edge corners
