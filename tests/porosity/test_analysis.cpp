@@ -1,0 +1,200 @@
+// The analysis report on small random packings: exact against Monte Carlo, windows against cells,
+// profile against bulk, levelling, inaccessible cells, errors.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+
+#include "core/input_error.hpp"
+#include "porosity/analysis.hpp"
+#include "porosity_fixtures.hpp"
+
+using namespace packbed;
+
+namespace {
+
+Scene small_scene(int tubes, int plates, double t) {
+  Scene s = porosity_fixtures::scene_with(0.04, tubes, t, plates, t, 0.0, 0.06);
+  s.analysis.window_height = 0.01;
+  s.analysis.window_count = 3;
+  s.seed = 11;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("exact and Monte Carlo window porosities agree within 4 sigma", "[physics]") {
+  Scene s = small_scene(1, 4, 1e-3);
+  const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 3, 300000);
+  REQUIRE(p.size() > 500);
+  s.analysis.porosity_method = AnalysisParameters::PorosityMethod::mc;
+  s.analysis.mc_points = 1'500'000;
+  AnalysisOptions o;
+  o.structure = false;
+  const AnalysisReport r = analyse(p, s, o);
+  REQUIRE(r.windows.size() == 3);
+  for (const PorosityWindow& w : r.windows) {
+    REQUIRE(w.mc_porosity.has_value());
+    INFO("window " << w.z_min << " exact " << w.exact_porosity << " mc " << *w.mc_porosity << " se " << *w.mc_standard_error);
+    CHECK(std::fabs(w.exact_porosity - *w.mc_porosity) < 4 * *w.mc_standard_error);
+    CHECK(*w.mc_standard_error < 1e-3);
+    CHECK(w.porosity == *w.mc_porosity);
+  }
+  CHECK(r.bulk_mean == *r.mc_bulk_mean);
+  CHECK(std::fabs(r.exact_bulk_mean - *r.mc_bulk_mean) < 4 * *r.mc_standard_error);
+  // Same seed and settings: the same Monte Carlo numbers.
+  const AnalysisReport again = analyse(p, s, o);
+  CHECK(again.windows[1].mc_porosity == r.windows[1].mc_porosity);
+}
+
+TEST_CASE("one window over the bed span equals the sum over the cells", "[unit]") {
+  Scene s = small_scene(2, 3, 0.0);
+  const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 5, 200000);
+  AnalysisOptions o;
+  o.structure = false;
+  AnalysisReport r = analyse(p, s, o);
+  s.analysis.window_count = 1;
+  s.analysis.window_height = r.bed_z_max - r.bed_z_min;
+  r = analyse(p, s, o);
+  double solid = 0.0, free = 0.0;
+  for (const CellPorosity& c : r.cells) {
+    solid += c.solid_volume;
+    free += c.free_volume;
+  }
+  CHECK(r.windows[0].solid_volume == Approx(solid).epsilon(1e-10));
+  CHECK(r.windows[0].free_volume == Approx(free).epsilon(1e-12));
+  CHECK(r.windows[0].z_min == Approx(r.bed_z_min));
+  CHECK(r.bulk_std == 0.0);
+}
+
+TEST_CASE("surface profile is 1 at walls and integrates back to the bed's porosity", "[physics]") {
+  Scene s = small_scene(1, 0, 0.0);  // one volume-less tube
+  s.analysis.profile_bin = 1.5e-3 / 200;
+  const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 9, 200000);
+  AnalysisOptions o;
+  o.structure = false;
+  const AnalysisReport r = analyse(p, s, o);
+  REQUIRE(r.profile.size() > 100);
+  CHECK(r.profile.front().distance == 0.0);
+  CHECK(r.profile.front().porosity == 1.0);
+  // At the volume-less tube.
+  const double tube = s.inserts.radii[0];
+  bool seen = false;
+  for (const porosity::ProfilePoint& q : r.profile)
+    if (std::fabs(q.radius - tube) < 1e-12) {
+      seen = true;
+      CHECK(q.porosity == Approx(1.0).margin(1e-12));
+    }
+  // Tube radius 20/3 mm is not on the sampling grid in general: check via the nearest point instead.
+  if (!seen) {
+    double best = 1e9, value = 0;
+    for (const porosity::ProfilePoint& q : r.profile)
+      if (std::fabs(q.radius - tube) < best) {
+        best = std::fabs(q.radius - tube);
+        value = q.porosity;
+      }
+    CHECK(value > 0.97);
+  }
+  // Area-weighted trapezoid of the solid fraction over the cross-section = solid of the bed span.
+  double solid_area = 0.0;
+  for (std::size_t k = 0; k + 1 < r.profile.size(); ++k) {
+    const auto& a = r.profile[k];
+    const auto& b = r.profile[k + 1];
+    solid_area += 0.5 * ((1 - a.porosity) * a.radius + (1 - b.porosity) * b.radius) * 2 * M_PI * (a.radius - b.radius);
+  }
+  double solid = 0.0, free = 0.0;
+  for (const CellPorosity& c : r.cells) {
+    solid += c.solid_volume;
+    free += c.free_volume;
+  }
+  const double bed_porosity = 1 - solid / free;
+  const double profile_porosity = 1 - solid_area * (r.bed_z_max - r.bed_z_min) / free;
+  CHECK(profile_porosity == Approx(bed_porosity).margin(2e-4));
+}
+
+TEST_CASE("cells no sphere fits into are flagged and left out of the bulk", "[unit]") {
+  Scene s = porosity_fixtures::scene_with(0.06, 2, 1e-3, 16, 1e-3, 0.0, 0.06);
+  s.analysis.window_height = 0.01;
+  s.analysis.window_count = 2;
+  const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 13, 150000);
+  AnalysisOptions o;
+  o.structure = false;
+  const AnalysisReport r = analyse(p, s, o);
+  int inaccessible = 0;
+  double accessible_area = 0.0;
+  for (const CellPorosity& c : r.cells) {
+    if (!c.accessible) {
+      ++inaccessible;
+      CHECK(c.solid_volume == 0.0);
+      CHECK(c.porosity == 1.0);
+    } else {
+      accessible_area += c.cell.area;
+    }
+  }
+  CHECK(inaccessible == 16);  // the innermost annulus' wedges (D'/2 = 8.6 mm at 22.5 degrees)
+  CHECK(r.excluded_cells.size() == 16);
+  CHECK(r.windows[0].free_volume == Approx(accessible_area * 0.01).epsilon(1e-12));
+  s.analysis.exclude_inaccessible = false;
+  const AnalysisReport all = analyse(p, s, o);
+  CHECK(all.excluded_cells.empty());
+  CHECK(all.bulk_mean > r.bulk_mean);
+}
+
+TEST_CASE("levelling: spheres above the lowest column top are excluded", "[unit]") {
+  Scene s = small_scene(0, 0, 0.0);
+  Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.045, 100000, 17, 200000);
+  AnalysisOptions o;
+  o.structure = false;
+  const AnalysisReport base = analyse(p, s, o);
+  CHECK(base.level <= 0.045 + 1e-12);
+  CHECK(base.level > 0.04);
+  // A tower of spheres on top does not raise the level; the porosities are untouched.
+  const Eigen::Index n = static_cast<Eigen::Index>(p.size());
+  p.centres.conservativeResize(3, n + 5);
+  p.radii.conservativeResize(n + 5);
+  for (int k = 0; k < 5; ++k) {
+    p.centres.col(n + k) = Vec3(0.001, 0.002, 0.05 + 0.003 * k);
+    p.radii[n + k] = 1.5e-3;
+  }
+  const AnalysisReport tower = analyse(p, s, o);
+  CHECK(tower.level == base.level);
+  CHECK(tower.spheres_below_level == base.spheres_below_level);
+  CHECK(tower.bulk_mean == base.bulk_mean);
+}
+
+TEST_CASE("a bed too short for the windows is an input error on analysis.window_height", "[unit]") {
+  Scene s = small_scene(0, 0, 0.0);
+  s.analysis.window_height = 0.05;
+  const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.03, 100000, 19, 50000);
+  try {
+    analyse(p, s);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.key() == "analysis.window_height");
+  }
+}
+
+TEST_CASE("report JSON keys and CSV headers", "[unit]") {
+  Scene s = small_scene(1, 2, 0.0);
+  const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 23, 100000);
+  const AnalysisReport r = analyse(p, s);
+  const nlohmann::json j = to_json(r);
+  CHECK(j["porosity"]["bulk"]["mean"].get<double>() == r.bulk_mean);
+  CHECK(j["porosity"]["bulk"].contains("std"));
+  CHECK(j["porosity"]["windows"].size() == 3);
+  for (const char* key : {"z_min", "z_max", "porosity"}) CHECK(j["porosity"]["windows"][0].contains(key));
+  CHECK(j["porosity"]["level"].get<double>() == r.level);
+  for (const char* key : {"name", "r_min", "r_max", "theta_min", "theta_max", "z_min", "z_max", "porosity", "accessible"})
+    CHECK(j["porosity"]["cells"][0].contains(key));
+  CHECK(j["porosity"]["overlap"].contains("total_volume"));
+  CHECK(j.contains("structure"));
+  CHECK(j.contains("correlations"));
+  CHECK(j.contains("permeability"));
+  std::ostringstream a, b;
+  write_profile_csv(a, r);
+  write_rdf_csv(b, r);
+  CHECK(a.str().rfind("distance_m,porosity\n", 0) == 0);
+  CHECK(b.str().rfind("r_m,g\n", 0) == 0);
+  CHECK(profile_svg(r).find("<svg") == 0);
+  CHECK(rdf_svg(r).find("polyline") != std::string::npos);
+}
