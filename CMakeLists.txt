@@ -33,6 +33,8 @@ add_subdirectory(app)
 if(PACKBED_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(CTest)
+  # CGAL's config (found above) declares BUILD_TESTING OFF, which makes include(CTest) skip this.
+  enable_testing()
   include(Catch)
   add_subdirectory(tests)
 endif()
