@@ -45,6 +45,11 @@ Scene preset_scene(const std::string& name, std::optional<int> inserts, std::opt
   if (has_plates) s.plates.count = plates.value_or(8);
   if (s.inserts.count < 0) throw InputError("inserts", "must not be negative");
   if (s.plates.count < 0) throw InputError("plates", "must not be negative");
+  // Name the variant when the defaults were overridden, so reports say which scene they are.
+  std::string variant;
+  if (inserts) variant += std::to_string(*inserts) + " inserts";
+  if (plates) variant += (variant.empty() ? "" : ", ") + std::to_string(*plates) + " plates";
+  if (!variant.empty()) s.name += " (" + variant + ")";
   return s;
 }
 

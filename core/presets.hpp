@@ -9,8 +9,9 @@
 
 namespace packbed {
 
-// inserts / plates override the preset's defaults where the system has them; giving one to a system
-// without that kind of wall, or an unknown name, is an InputError.
+// Defaults: 3 inserts for a-e and g, 8 plates for f and g (the paper used 0-7 inserts, 4/8/16 plates;
+// other counts are allowed). inserts / plates override the defaults where the system has that kind of
+// wall; giving one to a system without it, or an unknown name, is an InputError. 40,000 spheres.
 Scene preset_scene(const std::string& name, std::optional<int> inserts = std::nullopt,
                    std::optional<int> plates = std::nullopt);
 

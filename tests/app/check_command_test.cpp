@@ -1,11 +1,14 @@
 // The real `packbed` binary on bad input: one clear error naming the key, exit code 2, no output.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "core/scene_file.hpp"
 
 using Catch::Contains;
 namespace fs = std::filesystem;
@@ -147,4 +150,26 @@ TEST_CASE("check echoes a re-loadable resolved scene and writes it with --out", 
   CHECK(file.code == 0);
   CHECK(file.out == preset.out);
   fs::remove_all(out_dir);
+}
+
+TEST_CASE("command-line overrides reach the resolved scene", "[unit]") {
+  const Run r = run("check --preset b --inserts 2 --particles 100 --fill-height 0.02 --material polypropylene "
+                    "--wall-friction 0.5 --wall-thickness 0.001 --container-diameter 0.1 --seed 9 "
+                    "--particle-diameter 0.002");
+  REQUIRE(r.code == 0);
+  const packbed::Scene s = packbed::parse_scene_toml(r.out, "stdout");
+  CHECK(s.seed == 9);
+  CHECK(s.container.diameter == 0.1);
+  CHECK(s.inserts.count == 2);
+  CHECK(s.inserts.thickness == 0.001);
+  CHECK(s.inserts.radii[1] == Approx(3 * 0.1 / 5 / 2));  // re-derived for the new diameter
+  CHECK(s.sizes.classes.size() == 1);
+  CHECK(s.sizes.classes[0].diameter == 0.002);
+  CHECK(*s.amount.count == 100);  // a cap together with the fill height
+  CHECK(*s.amount.fill_height == 0.02);
+  CHECK(s.particle_material.name == "polypropylene");
+  CHECK(s.wall_material.poisson_ratio == 0.42);
+  CHECK(s.particle_particle.friction == 0.36);
+  CHECK(s.particle_wall.friction == 0.5);
+  CHECK(s.particle_wall.restitution == 0.66);
 }

@@ -57,6 +57,8 @@ TEST_CASE("presets follow the paper's systems", "[unit]") {
   CHECK(g.plates.count == 8);
   for (const std::string& name : preset_names()) CHECK(*preset_scene(name).amount.count == 40000);
   CHECK(to_toml(preset_scene("default")).find("name = \"default\"") != std::string::npos);
+  CHECK(preset_scene("g", 6, 16).name == "g (6 inserts, 16 plates)");
+  CHECK(preset_scene("b").name == "b");
 }
 
 TEST_CASE("preset misuse is an input error", "[unit]") {

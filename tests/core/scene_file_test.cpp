@@ -134,3 +134,52 @@ TEST_CASE("format_double reads back exactly", "[unit]") {
     CHECK(s.find_first_of(".e") != std::string::npos);
   }
 }
+
+TEST_CASE("every field survives echo and reload", "[unit]") {
+  // Non-default values everywhere, so a field the parser or the echo forgets shows up as a difference.
+  Scene s;
+  s.name = "every \"field\"";
+  s.seed = 123456789012345ULL;
+  s.container = {0.05, 0.2};
+  s.inserts.count = 2;
+  s.inserts.thickness = 5e-4;
+  s.inserts.height = 0.1;
+  s.inserts.radii = {0.006, 0.015};
+  s.plates.count = 3;
+  s.plates.thickness = 1e-3;
+  s.plates.inner_radius = 2e-3;
+  s.plates.height = 0.12;
+  s.plates.angles = {0.1, 2.0, 4.0};
+  s.sizes = {SizeDistribution::Basis::number, {{1e-3, 0.25}, {2e-3, 0.75}}};
+  s.amount.count = 123;
+  s.amount.fill_height = 0.04;
+  s.amount.assumed_porosity = 0.33;
+  s.particle_material = {"custom", 2e9, 0.3, 1200};
+  s.wall_material = {"steel-ish", 2e11, 0.29, 7800};
+  s.particle_particle = {0.4, 0.8};
+  s.wall_material.name = "wall";
+  s.particle_wall = {0.6, 0.7};
+  DemParameters& d = s.dem;
+  d = {1e-6, 0.1, DemParameters::Pouring::cloud, 5e4, 0.05, 0.09, 0.3, 2e-9, 0.02, 0.05, 2.0, 1e-4, 9.0};
+  s.drop = {3e-9, 500, 7, 0.004};
+  s.analysis = {AnalysisParameters::PorosityMethod::mc, 0.02, 3, 12345, 1e-4, false};
+
+  const Scene back = parse_scene_toml(to_toml(s), "all.toml");
+  CHECK(inputs(back) == inputs(s));
+  CHECK(back.name == s.name);
+  CHECK(back.seed == s.seed);
+  CHECK(back.dem.pouring == DemParameters::Pouring::cloud);
+  CHECK(back.dem.settle_hold_time == 0.05);
+  CHECK(back.analysis.exclude_inaccessible == false);
+  CHECK(back.plates.angles == s.plates.angles);
+  CHECK(*back.amount.count == 123);
+  CHECK(*back.amount.fill_height == 0.04);
+  CHECK_FALSE(back.amount.mass);
+
+  const nlohmann::json j = to_json(s);
+  CHECK(j["inserts"]["radii"].size() == 2);
+  CHECK(j["particles"]["count"] == 123);
+  CHECK(j["particles"]["mass"].is_null());
+  CHECK(j["materials"]["wall"]["youngs_modulus"] == 2e11);
+  CHECK(j["dem"]["pouring"] == "cloud");
+}
