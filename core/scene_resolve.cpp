@@ -10,6 +10,12 @@
 namespace packbed {
 namespace {
 
+// The outer wall's inner face: with thick inserts at D/2 - t/2, so the gap next to it is D/(2n+1) - t
+// like every other (DESIGN.md; geometry's outer_face_radius uses the same rule).
+double outer_face(const Scene& s) {
+  return s.container.diameter / 2 - (s.inserts.count > 0 ? s.inserts.thickness / 2 : 0.0);
+}
+
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -53,7 +59,7 @@ void resolve_sizes(const Scene& s) {
 
 void resolve_inserts(Scene& s) {
   ConcentricInserts& in = s.inserts;
-  const double D = s.container.diameter, R = D / 2, t = in.thickness;
+  const double D = s.container.diameter, t = in.thickness;
   if (in.count < 0) throw InputError("inserts.count", "must not be negative (got " + std::to_string(in.count) + ")");
   require_non_negative("inserts.thickness", t);
   require_non_negative("inserts.height", in.height);
@@ -80,9 +86,9 @@ void resolve_inserts(Scene& s) {
   for (std::size_t k = 0; k < in.radii.size(); ++k) {
     const std::string key = "inserts.radii[" + std::to_string(k) + "]";
     const double r = in.radii[k];
-    if (r + t / 2 >= R)
+    if (r + t / 2 >= outer_face(s))
       throw InputError(key, "tube at r = " + num(r) + " m (outer face " + num(r + t / 2) +
-                                " m) is outside the container (radius " + num(R) + " m)");
+                                " m) is outside the container (outer wall face at r = " + num(outer_face(s)) + " m)");
     if (r - t / 2 <= inner)
       throw InputError(key, "tube at r = " + num(r) + " m leaves no gap to the wall or axis inside it");
     inner = r + t / 2;
@@ -91,7 +97,7 @@ void resolve_inserts(Scene& s) {
 
 void resolve_plates(Scene& s) {
   RadialPlates& p = s.plates;
-  const double R = s.container.diameter / 2, t = p.thickness;
+  const double R = outer_face(s), t = p.thickness;
   if (p.count < 0) throw InputError("plates.count", "must not be negative (got " + std::to_string(p.count) + ")");
   require_non_negative("plates.thickness", t);
   require_non_negative("plates.inner_radius", p.inner_radius);
@@ -127,7 +133,7 @@ void resolve_plates(Scene& s) {
 
 // Free cross-section area: the container minus tube and plate material.
 double free_area(const Scene& s) {
-  const double R = s.container.diameter / 2;
+  const double R = outer_face(s);
   double area = M_PI * R * R;
   for (double r : s.inserts.radii) area -= 2 * M_PI * r * s.inserts.thickness;
   area -= s.plates.count * s.plates.thickness * (R - s.plates.inner_radius);
