@@ -19,12 +19,12 @@ Scene preset_scene(const std::string& name, std::optional<int> inserts, std::opt
   if (sys.size() != 1 || sys[0] < 'a' || sys[0] > 'g') {
     std::string valid;
     for (const std::string& n : preset_names()) valid += (valid.empty() ? "" : ", ") + n;
-    throw InputError("preset", "unknown preset '" + name + "' (valid: " + valid + ")");
+    throw InputError("--preset", "unknown preset '" + name + "' (valid: " + valid + ")");
   }
   const char c = sys[0];
   const bool has_inserts = c != 'f', has_plates = c == 'f' || c == 'g';
-  if (inserts && !has_inserts) throw InputError("inserts", "preset " + name + " has no concentric inserts");
-  if (plates && !has_plates) throw InputError("plates", "preset " + name + " has no radial plates");
+  if (inserts && !has_inserts) throw InputError("--inserts", "preset " + name + " has no concentric inserts");
+  if (plates && !has_plates) throw InputError("--plates", "preset " + name + " has no radial plates");
 
   Scene s;
   s.name = name;
@@ -43,8 +43,8 @@ Scene preset_scene(const std::string& name, std::optional<int> inserts, std::opt
   if (has_inserts) s.inserts.count = inserts.value_or(c == 'f' ? 0 : 3);
   if (c == 'd' || c == 'e') s.inserts.thickness = 1e-3;
   if (has_plates) s.plates.count = plates.value_or(8);
-  if (s.inserts.count < 0) throw InputError("inserts", "must not be negative");
-  if (s.plates.count < 0) throw InputError("plates", "must not be negative");
+  if (s.inserts.count < 0) throw InputError("--inserts", "must not be negative");
+  if (s.plates.count < 0) throw InputError("--plates", "must not be negative");
   // Name the variant when the defaults were overridden, so reports say which scene they are.
   std::string variant;
   if (inserts) variant += std::to_string(*inserts) + " inserts";
