@@ -289,9 +289,28 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
   rep.bulk_std = rep.exact_bulk_std;
   if (rep.method == "mc") {
     const porosity::SphereLocator locator(packing, kept);
-    auto in_free = [&](double x, double y) {
+    porosity::FreeSpace in_free;
+    in_free.contains = [&](double x, double y) {
       const int k = index.locate(x, y);
       return k >= 0 && included[static_cast<std::size_t>(k)];
+    };
+    // Cells meet only at walls, except where plates start off the axis: there sectors also meet on
+    // the plates' centre-lines continued to the axis.
+    const WallSet walls = build_walls(scene);
+    const double z_probe = 0.5 * (rep.bed_z_min + rep.bed_z_max);
+    in_free.boundary_distance = [&](double x, double y) {
+      double dist = INFINITY;
+      for (const Wall& wall : walls.walls) {
+        if (std::holds_alternative<Floor>(wall)) continue;
+        dist = std::min(dist, std::fabs(signed_distance(wall, Vec3(x, y, z_probe))));
+      }
+      const double inner = scene.plates.inner_radius;
+      if (inner > 0)
+        for (double a : scene.plates.angles) {
+          const double u = std::clamp(x * std::cos(a) + y * std::sin(a), 0.0, inner);
+          dist = std::min(dist, std::hypot(x - u * std::cos(a), y - u * std::sin(a)));
+        }
+      return dist;
     };
     const std::int64_t per_window = std::max<std::int64_t>(1, ap.mc_points / nw);
     std::vector<double> mc_values;

@@ -94,31 +94,49 @@ std::vector<RdfBin> radial_distribution(const Packing& packing, const std::vecto
     for (int k = 0; k < nb; ++k) counts[static_cast<std::size_t>(k)] += local[static_cast<std::size_t>(k)];
   }
   // Shell fraction inside the domain on a Fibonacci sphere of directions, for up to 400 references
-  // picked at a fixed stride (deterministic).
-  const int n_dir = 256;
+  // picked at a fixed stride (deterministic). The fraction varies slowly with r, so it is measured
+  // at up to 48 radii and interpolated linearly.
+  const int n_dir = 128;
   std::vector<Vec3> dirs;
   const double golden = M_PI * (3 - std::sqrt(5.0));
   for (int k = 0; k < n_dir; ++k) {
     const double z = 1 - (2 * k + 1.0) / n_dir, s = std::sqrt(1 - z * z);
     dirs.emplace_back(s * std::cos(golden * k), s * std::sin(golden * k), z);
   }
+  const int n_probe = std::min(nb, 48);
+  std::vector<double> probe_r(static_cast<std::size_t>(n_probe)), probe_f(static_cast<std::size_t>(n_probe), 0.0);
+  for (int q = 0; q < n_probe; ++q)
+    probe_r[static_cast<std::size_t>(q)] = n_probe == 1 ? 0.5 * bin : (0.5 + q * (nb - 1.0) / (n_probe - 1)) * bin;
   const int stride = std::max(1, nr / 400);
-  std::vector<double> fraction(static_cast<std::size_t>(nb), 0.0);
   int samples = 0;
-  for (int a = 0; a < nr; a += stride, ++samples) {
-    const Vec3 xi = packing.centres.col(references[static_cast<std::size_t>(a)]);
-    for (int k = 0; k < nb; ++k) {
-      const double r = (k + 0.5) * bin;
-      int in = 0;
+  for (int a = 0; a < nr; a += stride) ++samples;
+#pragma omp parallel for schedule(static)
+  for (int q = 0; q < n_probe; ++q) {
+    const double r = probe_r[static_cast<std::size_t>(q)];
+    int in = 0;
+    for (int a = 0; a < nr; a += stride) {
+      const Vec3 xi = packing.centres.col(references[static_cast<std::size_t>(a)]);
       for (const Vec3& u : dirs) in += inside(xi + r * u) ? 1 : 0;
-      fraction[static_cast<std::size_t>(k)] += static_cast<double>(in) / n_dir;
+    }
+    probe_f[static_cast<std::size_t>(q)] = static_cast<double>(in) / (static_cast<double>(n_dir) * samples);
+  }
+  std::vector<double> fraction(static_cast<std::size_t>(nb), 0.0);
+  for (int k = 0; k < nb; ++k) {
+    const double r = (k + 0.5) * bin;
+    auto it = std::lower_bound(probe_r.begin(), probe_r.end(), r);
+    if (it == probe_r.begin()) fraction[static_cast<std::size_t>(k)] = probe_f.front();
+    else if (it == probe_r.end()) fraction[static_cast<std::size_t>(k)] = probe_f.back();
+    else {
+      const std::size_t q = static_cast<std::size_t>(it - probe_r.begin());
+      const double t = (r - probe_r[q - 1]) / (probe_r[q] - probe_r[q - 1]);
+      fraction[static_cast<std::size_t>(k)] = (1 - t) * probe_f[q - 1] + t * probe_f[q];
     }
   }
   std::vector<RdfBin> out;
   for (int k = 0; k < nb; ++k) {
     const double r0 = k * bin, r1 = r0 + bin;
     const double shell = 4.0 / 3.0 * M_PI * (r1 * r1 * r1 - r0 * r0 * r0);
-    const double f = fraction[static_cast<std::size_t>(k)] / samples;
+    const double f = fraction[static_cast<std::size_t>(k)];
     const double expected = nr * number_density * shell * f;
     out.push_back({(k + 0.5) * bin, expected > 0 ? counts[static_cast<std::size_t>(k)] / expected : 0.0});
   }
