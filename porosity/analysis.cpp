@@ -14,6 +14,7 @@
 #include "porosity/region.hpp"
 #include "porosity/sphere_locator.hpp"
 #include "porosity/svg_plot.hpp"
+#include "porosity/wall_distance_profile.hpp"
 
 namespace packbed {
 namespace {
@@ -287,31 +288,35 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
   // Monte Carlo windows, when selected: mc_points shared evenly by the windows.
   rep.bulk_mean = rep.exact_bulk_mean;
   rep.bulk_std = rep.exact_bulk_std;
-  if (rep.method == "mc") {
-    const porosity::SphereLocator locator(packing, kept);
-    porosity::FreeSpace in_free;
-    in_free.contains = [&](double x, double y) {
-      const int k = index.locate(x, y);
-      return k >= 0 && included[static_cast<std::size_t>(k)];
-    };
-    // Cells meet only at walls, except where plates start off the axis: there sectors also meet on
-    // the plates' centre-lines continued to the axis.
-    const WallSet walls = build_walls(scene);
-    const double z_probe = 0.5 * (rep.bed_z_min + rep.bed_z_max);
-    in_free.boundary_distance = [&](double x, double y) {
-      double dist = INFINITY;
-      for (const Wall& wall : walls.walls) {
-        if (std::holds_alternative<Floor>(wall)) continue;
-        dist = std::min(dist, std::fabs(signed_distance(wall, Vec3(x, y, z_probe))));
+  const porosity::SphereLocator locator(packing, kept);
+  porosity::FreeSpace in_free;
+  in_free.contains = [&](double x, double y) {
+    const int k = index.locate(x, y);
+    return k >= 0 && included[static_cast<std::size_t>(k)];
+  };
+  const WallSet walls = build_walls(scene);
+  const double z_probe = 0.5 * (rep.bed_z_min + rep.bed_z_max);
+  auto wall_distance = [&](double x, double y) {
+    double dist = INFINITY;
+    for (const Wall& wall : walls.walls) {
+      if (std::holds_alternative<Floor>(wall)) continue;
+      dist = std::min(dist, std::fabs(signed_distance(wall, Vec3(x, y, z_probe))));
+    }
+    return dist;
+  };
+  // Cells meet only at walls, except where plates start off the axis: there sectors also meet on
+  // the plates' centre-lines continued to the axis.
+  in_free.boundary_distance = [&](double x, double y) {
+    double dist = wall_distance(x, y);
+    const double inner = scene.plates.inner_radius;
+    if (inner > 0)
+      for (double a : scene.plates.angles) {
+        const double u = std::clamp(x * std::cos(a) + y * std::sin(a), 0.0, inner);
+        dist = std::min(dist, std::hypot(x - u * std::cos(a), y - u * std::sin(a)));
       }
-      const double inner = scene.plates.inner_radius;
-      if (inner > 0)
-        for (double a : scene.plates.angles) {
-          const double u = std::clamp(x * std::cos(a) + y * std::sin(a), 0.0, inner);
-          dist = std::min(dist, std::hypot(x - u * std::cos(a), y - u * std::sin(a)));
-        }
-      return dist;
-    };
+    return dist;
+  };
+  if (rep.method == "mc") {
     const std::int64_t per_window = std::max<std::int64_t>(1, ap.mc_points / nw);
     std::vector<double> mc_values;
     double var_sum = 0.0;
@@ -337,6 +342,12 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
   // Radial profile over the bed span.
   rep.profile_bin = ap.profile_bin > 0 ? ap.profile_bin : d / 40;
   rep.profile = porosity::surface_profile(packing, kept, scene, rep.bed_z_min, rep.bed_z_max, rep.profile_bin);
+  if (options.wall_distance_profile_points > 0) {
+    rep.wall_profile_bin = std::max(rep.profile_bin, d / 20);
+    rep.wall_profile = porosity::wall_distance_profile(locator, in_free, wall_distance, R, rep.bed_z_min, rep.bed_z_max,
+                                                       rep.wall_profile_bin, R, options.wall_distance_profile_points,
+                                                       scene.seed * 7919ULL + 17);
+  }
 
   // Structure.
   if (options.structure) {
@@ -456,6 +467,8 @@ nlohmann::json to_json(const AnalysisReport& r) {
                     {"max_depth", r.max_overlap}, {"subtracted", r.overlaps_subtracted}};
   por["profile"] = {{"method", "surface"}, {"reference", "outer wall"}, {"bin", r.profile_bin},
                     {"points", r.profile.size()}};
+  por["wall_profile"] = {{"method", "shell (Monte Carlo)"}, {"reference", "nearest wall"}, {"bin", r.wall_profile_bin},
+                         {"points", r.wall_profile.size()}};
   por["particles"] = {{"mean_diameter", r.mean_diameter}, {"sauter_diameter", r.sauter_diameter},
                       {"min_radius", r.min_radius}, {"max_radius", r.max_radius}};
   json out;
@@ -483,6 +496,12 @@ void write_profile_csv(std::ostream& out, const AnalysisReport& r) {
   out << "distance_m,porosity\n";
   out.precision(10);
   for (const porosity::ProfilePoint& p : r.profile) out << p.distance << ',' << p.porosity << '\n';
+}
+
+void write_wall_profile_csv(std::ostream& out, const AnalysisReport& r) {
+  out << "distance_m,porosity,standard_error\n";
+  out.precision(10);
+  for (const porosity::WallDistanceBin& b : r.wall_profile) out << b.distance << ',' << b.porosity << ',' << b.standard_error << '\n';
 }
 
 void write_rdf_csv(std::ostream& out, const AnalysisReport& r) {

@@ -31,6 +31,7 @@
 #include "geometry/region_cells.hpp"
 #include "porosity/radial_profile.hpp"
 #include "porosity/structure.hpp"
+#include "porosity/wall_distance_profile.hpp"
 
 namespace packbed {
 
@@ -40,6 +41,8 @@ struct AnalysisOptions {
   // reference is the De Klerk correlation at D/d.
   std::optional<double> reference_porosity;
   bool structure = true;  // RDF, bond order, coordination
+  // Monte Carlo points for the porosity against distance from the nearest wall (0 = skip).
+  std::int64_t wall_distance_profile_points = 1'000'000;
 };
 
 struct PorosityWindow {
@@ -101,8 +104,10 @@ struct AnalysisReport {
   std::vector<std::string> excluded_cells;
   bool exclude_inaccessible = true;
 
-  std::vector<porosity::ProfilePoint> profile;
+  std::vector<porosity::ProfilePoint> profile;  // against distance from the outer wall (surface method)
   double profile_bin = 0.0;
+  std::vector<porosity::WallDistanceBin> wall_profile;  // against distance from the nearest wall (shell, MC)
+  double wall_profile_bin = 0.0;
 
   std::optional<StructureSummary> structure;
 
@@ -124,6 +129,7 @@ nlohmann::json to_json(const AnalysisReport& report);
 
 void write_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity
 void write_rdf_csv(std::ostream& out, const AnalysisReport& report);      // r_m,g
+void write_wall_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity,standard_error
 std::string profile_svg(const AnalysisReport& report);
 std::string rdf_svg(const AnalysisReport& report);
 

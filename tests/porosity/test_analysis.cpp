@@ -31,6 +31,7 @@ TEST_CASE("exact and Monte Carlo window porosities agree within 4 sigma", "[phys
   s.analysis.mc_points = 1'500'000;
   AnalysisOptions o;
   o.structure = false;
+  o.wall_distance_profile_points = 0;
   const AnalysisReport r = analyse(p, s, o);
   REQUIRE(r.windows.size() == 3);
   for (const PorosityWindow& w : r.windows) {
@@ -52,6 +53,7 @@ TEST_CASE("one window over the bed span equals the sum over the cells", "[unit]"
   const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 5, 200000);
   AnalysisOptions o;
   o.structure = false;
+  o.wall_distance_profile_points = 0;
   AnalysisReport r = analyse(p, s, o);
   s.analysis.window_count = 1;
   s.analysis.window_height = r.bed_z_max - r.bed_z_min;
@@ -73,6 +75,7 @@ TEST_CASE("surface profile is 1 at walls and integrates back to the bed's porosi
   const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 9, 200000);
   AnalysisOptions o;
   o.structure = false;
+  o.wall_distance_profile_points = 0;
   const AnalysisReport r = analyse(p, s, o);
   REQUIRE(r.profile.size() > 100);
   CHECK(r.profile.front().distance == 0.0);
@@ -119,6 +122,7 @@ TEST_CASE("cells no sphere fits into are flagged and left out of the bulk", "[un
   const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 13, 150000);
   AnalysisOptions o;
   o.structure = false;
+  o.wall_distance_profile_points = 0;
   const AnalysisReport r = analyse(p, s, o);
   int inaccessible = 0;
   double accessible_area = 0.0;
@@ -145,6 +149,7 @@ TEST_CASE("levelling: spheres above the lowest column top are excluded", "[unit]
   Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.045, 100000, 17, 200000);
   AnalysisOptions o;
   o.structure = false;
+  o.wall_distance_profile_points = 0;
   const AnalysisReport base = analyse(p, s, o);
   CHECK(base.level <= 0.045 + 1e-12);
   CHECK(base.level > 0.04);
@@ -197,4 +202,31 @@ TEST_CASE("report JSON keys and CSV headers", "[unit]") {
   CHECK(b.str().rfind("r_m,g\n", 0) == 0);
   CHECK(profile_svg(r).find("<svg") == 0);
   CHECK(rdf_svg(r).find("polyline") != std::string::npos);
+}
+
+TEST_CASE("nearest-wall shell profile matches the surface profile when the outer wall is the only wall", "[physics]") {
+  Scene s = small_scene(0, 0, 0.0);
+  s.analysis.profile_bin = 1.5e-3 / 100;
+  const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 29, 200000);
+  AnalysisOptions o;
+  o.structure = false;
+  o.wall_distance_profile_points = 3'000'000;
+  const AnalysisReport r = analyse(p, s, o);
+  REQUIRE(r.wall_profile.size() > 10);
+  int compared = 0;
+  for (const porosity::WallDistanceBin& b : r.wall_profile) {
+    if (b.distance > 0.012) break;
+    // Area-weighted mean of the surface profile over the same shell.
+    double num = 0.0, den = 0.0;
+    for (const porosity::ProfilePoint& q : r.profile)
+      if (std::fabs(q.distance - b.distance) < 0.5 * r.wall_profile_bin) {
+        num += q.porosity * q.radius;
+        den += q.radius;
+      }
+    if (den == 0) continue;
+    INFO("distance " << b.distance << " shell " << b.porosity << " +- " << b.standard_error << " surface " << num / den);
+    CHECK(std::fabs(b.porosity - num / den) < 4 * b.standard_error + 2e-3);
+    ++compared;
+  }
+  CHECK(compared >= 5);
 }
