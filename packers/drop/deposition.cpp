@@ -1,0 +1,583 @@
+#include "packers/drop/deposition.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <type_traits>
+#include <variant>
+
+#include "geometry/first_hit.hpp"
+#include "packers/drop/contact_cone.hpp"
+
+namespace packbed::drop {
+namespace {
+
+bool trace_on() {
+  static const bool on = std::getenv("PACKBED_DROP_TRACE") != nullptr;
+  return on;
+}
+
+const Vec3 kUp = Vec3::UnitZ();
+
+// The local shape of a touched obstacle, as the motion of the centre sees it.
+enum class Shape {
+  pivot,     // a point the centre keeps a fixed distance from: a sphere centre, a rim/edge/corner
+  plane,     // a vertical flat face (plate side)
+  cylinder,  // a vertical cylindrical face (tube, outer wall) or a plate's vertical edge line
+  flat,      // a face whose normal is up (the floor, a thick wall's top): supports on its own
+};
+
+Vec3 horizontal_unit(const Vec3& v) {
+  Vec3 h(v.x(), v.y(), 0);
+  const double n = h.norm();
+  return n > 0 ? Vec3(h / n) : Vec3(1, 0, 0);
+}
+
+}  // namespace
+
+struct Deposition::Contact {
+  int obstacle = -1;
+  Shape shape = Shape::pivot;
+  Vec3 normal = Vec3::Zero();  // unit, from the obstacle towards the centre
+  Vec3 point = Vec3::Zero();   // pivot point; for a cylinder a point on its vertical axis
+  double L = 0;                // pivot: distance kept; cylinder: radius of the centre's path
+};
+
+// One motion stage: a fall, an arc (one pivot, two pivots, pivot + plane), or the curve on which
+// the centre keeps its distance from a pivot and from a vertical cylinder axis (no closed form
+// worth having: it is followed through its parametrisation by the azimuth about the axis).
+struct Deposition::Stage {
+  enum class Kind { fall, arc, curve } kind = Kind::fall;
+  Vec3 c0 = Vec3::Zero();
+  Circle arc;
+  Vec3 axis = Vec3::Zero();  // curve: point on the cylinder's vertical axis
+  double rho_c = 0, psi0 = 0, sigma = 1;
+  Vec3 pivot = Vec3::Zero();
+  double L = 0;
+  double s_end = 0;
+
+  Vec3 at(double s) const {
+    if (kind == Kind::fall) return c0 - s * kUp;
+    if (kind == Kind::arc) return arc.at(s);
+    const double psi = psi0 + sigma * s;
+    const double x = axis.x() + rho_c * std::cos(psi), y = axis.y() + rho_c * std::sin(psi);
+    const double dx = x - pivot.x(), dy = y - pivot.y();
+    return {x, y, pivot.z() + std::sqrt(std::max(0.0, L * L - dx * dx - dy * dy))};
+  }
+  Vec3 velocity(double s) const {
+    if (kind == Kind::fall) return -kUp;
+    if (kind == Kind::arc) return arc.velocity(s);
+    const double psi = psi0 + sigma * s;
+    const double x = axis.x() + rho_c * std::cos(psi), y = axis.y() + rho_c * std::sin(psi);
+    const double vx = -sigma * rho_c * std::sin(psi), vy = sigma * rho_c * std::cos(psi);
+    const double dx = x - pivot.x(), dy = y - pivot.y();
+    const double root = std::sqrt(std::max(1e-300, L * L - dx * dx - dy * dy));
+    return {vx, vy, -(dx * vx + dy * vy) / root};
+  }
+  // Position and velocity with one evaluation of the trigonometric functions.
+  void eval(double s, Vec3& x, Vec3& v) const {
+    if (kind == Kind::fall) {
+      x = c0 - s * kUp;
+      v = -kUp;
+      return;
+    }
+    if (kind == Kind::arc) {
+      const double cs = std::cos(s), sn = std::sin(s);
+      x = arc.centre + arc.radius * (cs * arc.e1 + sn * arc.e2);
+      v = arc.radius * (-sn * arc.e1 + cs * arc.e2);
+      return;
+    }
+    const double psi = psi0 + sigma * s, cs = std::cos(psi), sn = std::sin(psi);
+    const double px = axis.x() + rho_c * cs, py = axis.y() + rho_c * sn;
+    const double dx = px - pivot.x(), dy = py - pivot.y();
+    const double root = std::sqrt(std::max(1e-300, L * L - dx * dx - dy * dy));
+    const double vx = -sigma * rho_c * sn, vy = sigma * rho_c * cs;
+    x = Vec3(px, py, pivot.z() + root);
+    v = Vec3(vx, vy, -(dx * vx + dy * vy) / root);
+  }
+  // A ball that contains the whole stage path (for neighbour coverage and prefilters).
+  void bounds(Vec3& centre, double& radius) const {
+    if (kind == Kind::arc) {
+      centre = arc.at(0.5 * s_end);
+      radius = 2 * arc.radius * std::sin(0.25 * std::min(s_end, 2 * M_PI)) * (1 + 1e-12);
+    } else {
+      // Curve: box of samples, widened by the longest chord between neighbouring samples.
+      Vec3 lo = c0, hi = c0, prev = c0;
+      double chord = 0;
+      for (int i = 1; i <= 16; ++i) {
+        const Vec3 x = at(s_end * i / 16);
+        lo = lo.cwiseMin(x);
+        hi = hi.cwiseMax(x);
+        chord = std::max(chord, (x - prev).norm());
+        prev = x;
+      }
+      centre = 0.5 * (lo + hi);
+      radius = 0.5 * (hi - lo).norm() + chord;
+    }
+  }
+};
+
+Deposition::Deposition(WallSet walls, double r_max, double z_extent, const DropParameters& params,
+                       bool reference_queue)
+    : walls_(std::move(walls)), r_max_(r_max), params_(params), queue_(reference_queue) {
+  const double R = walls_.radius, cell = 2 * r_max_;
+  grid_.reset(Vec3(-R, -R, 0), Vec3(R, R, std::max(z_extent, cell)), cell);
+  column_ = cell;
+  columns_ = std::max(1, static_cast<int>(std::ceil(2 * R / column_)));
+  column_top_.assign(static_cast<std::size_t>(columns_) * columns_, 0.0);
+}
+
+void Deposition::add(const Vec3& centre, double r) {
+  const auto id = static_cast<std::int32_t>(centres_.size());
+  centres_.push_back(centre);
+  radii_.push_back(r);
+  grid_.insert(id, centre);
+  const double R = walls_.radius;
+  const int i = std::clamp(static_cast<int>(std::floor((centre.x() + R) / column_)), 0, columns_ - 1);
+  const int j = std::clamp(static_cast<int>(std::floor((centre.y() + R) / column_)), 0, columns_ - 1);
+  double& top = column_top_[static_cast<std::size_t>(j) * columns_ + i];
+  top = std::max(top, centre.z() + r);
+  gather_half_ = -1;  // the local list no longer holds every sphere
+}
+
+double Deposition::bed_level() const {
+  std::vector<double> tops;
+  for (double t : column_top_)
+    if (t > 0) tops.push_back(t);
+  if (tops.empty()) return 0.0;
+  auto mid = tops.begin() + static_cast<std::ptrdiff_t>(tops.size() / 2);
+  std::nth_element(tops.begin(), mid, tops.end());
+  return *mid;
+}
+
+double Deposition::release_height(double x, double y, double r) const {
+  const double R = walls_.radius, reach = r + r_max_;
+  double top = r;  // the floor
+  const int i0 = std::clamp(static_cast<int>(std::floor((x - reach + R) / column_)), 0, columns_ - 1);
+  const int i1 = std::clamp(static_cast<int>(std::floor((x + reach + R) / column_)), 0, columns_ - 1);
+  const int j0 = std::clamp(static_cast<int>(std::floor((y - reach + R) / column_)), 0, columns_ - 1);
+  const int j1 = std::clamp(static_cast<int>(std::floor((y + reach + R) / column_)), 0, columns_ - 1);
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i)
+      top = std::max(top, column_top_[static_cast<std::size_t>(j) * columns_ + i] + r);
+  const double high = 2 * walls_.height + 2 * top + 1.0;
+  for (const Wall& w : walls_.walls) {
+    const double t = first_hit_fall_wall(w, Vec3(x, y, high), r);
+    if (t != kNoHit) top = std::max(top, high - t);
+  }
+  return top + 1e-6 * r;
+}
+
+bool Deposition::admissible_entry(double x, double y, double r) const {
+  const double z0 = release_height(x, y, r);
+  const double z_check = std::min(z0, walls_.height - r);
+  return admits(walls_, Vec3(x, y, std::max(z_check, r)), r, params_.tolerance * r);
+}
+
+void Deposition::gather(const Vec3& centre, double half, double r) {
+  local_.clear();
+  for (int k = 0; k < static_cast<int>(walls_.walls.size()); ++k) {
+    const double d = signed_distance(walls_.walls[k], centre);
+    if (d - r <= std::sqrt(3.0) * half + 1e-9 * r) local_.push_back({true, k, Vec3::Zero(), r});
+  }
+  grid_.for_each_candidate(centre, half + r_max_ + r, [&](std::int32_t id) {
+    local_.push_back({false, id, centres_[id], radii_[id] + r});
+  });
+  gather_centre_ = centre;
+  gather_half_ = half;
+  gather_r_ = r;
+}
+
+bool Deposition::covers(const Vec3& lo, const Vec3& hi) const {
+  if (gather_half_ < 0) return false;
+  for (int k = 0; k < 3; ++k)
+    if (lo[k] < gather_centre_[k] - gather_half_ || hi[k] > gather_centre_[k] + gather_half_)
+      return false;
+  return true;
+}
+
+double Deposition::gap(const Obstacle& o, const Vec3& c, double r) const {
+  if (!o.is_wall) return (c - o.q).norm() - o.L;
+  return signed_distance(walls_.walls[o.id], c) - r;
+}
+
+Deposition::Contact Deposition::classify(int k, const Vec3& c, double r) const {
+  const Obstacle& o = local_[k];
+  Contact ct;
+  ct.obstacle = k;
+  if (!o.is_wall) {
+    ct.shape = Shape::pivot;
+    ct.point = o.q;
+    ct.L = o.L;
+    ct.normal = (c - o.q).normalized();
+    return ct;
+  }
+  const Wall& w = walls_.walls[o.id];
+  const WallPoint wp = closest_point(w, c);
+  ct.normal = wp.normal;
+  if (wp.normal.z() > 1 - 1e-9) {
+    ct.shape = Shape::flat;
+  } else if (std::abs(wp.normal.z()) < 1e-9) {
+    // A vertical constraint. Plate sides are planes; tube faces, the outer wall and a plate's
+    // vertical edge line keep the centre on a vertical cylinder.
+    bool plane = false;
+    if (const Plate* p = std::get_if<Plate>(&w)) {
+      const Vec3 ev(-std::sin(p->angle), std::cos(p->angle), 0);
+      plane = std::abs(wp.normal.dot(ev)) > 1 - 1e-9;
+      if (!plane) {
+        ct.shape = Shape::cylinder;
+        ct.point = Vec3(wp.point.x(), wp.point.y(), 0);
+      }
+    } else {
+      ct.shape = Shape::cylinder;
+      ct.point = Vec3::Zero();
+    }
+    if (plane) {
+      ct.shape = Shape::plane;
+      ct.point = wp.point;
+    } else {
+      ct.L = std::hypot(c.x() - ct.point.x(), c.y() - ct.point.y());
+    }
+  } else {
+    // A rim, a plate's top edge or a corner: the centre rolls about the touched point. Exact for a
+    // roll on this support alone (the touched point stays put in the vertical plane of the roll);
+    // in a groove with a second support the touched point would slide along the edge, which the
+    // post-move check corrects.
+    ct.shape = Shape::pivot;
+    ct.point = wp.point;
+    ct.L = r;
+  }
+  return ct;
+}
+
+void Deposition::snap(const Obstacle& o, Vec3& c, double r) const {
+  if (!o.is_wall) {
+    const Vec3 d = c - o.q;
+    const double n = d.norm();
+    if (n > 0) c = o.q + (o.L / n) * d;
+    return;
+  }
+  const WallPoint wp = closest_point(walls_.walls[o.id], c);
+  c = wp.point + r * wp.normal;
+}
+
+int Deposition::push_out(Vec3& c, double r) const {
+  const double tol = params_.tolerance * r;
+  int moved = 0;
+  for (int pass = 0; pass < 4; ++pass) {
+    bool any = false;
+    for (const Obstacle& o : local_) {
+      const double g = gap(o, c, r);
+      if (g < -0.5 * tol) {
+        snap(o, c, r);
+        any = true;
+        ++moved;
+      }
+    }
+    if (!any) break;
+  }
+  return moved;
+}
+
+double Deposition::fall_hit(const Vec3& c0, double r, int& sphere, int& wall) const {
+  const double tol = params_.tolerance * r;
+  double best = kNoHit;
+  sphere = wall = -1;
+  for (int k = 0; k < static_cast<int>(walls_.walls.size()); ++k) {
+    const Wall& w = walls_.walls[k];
+    if (signed_distance(w, c0) - r <= tol) continue;  // touched: a vertical ray leaves it
+    const double t = first_hit_fall_wall(w, c0, r);
+    if (t < best) {
+      best = t;
+      wall = k;
+    }
+  }
+  const double L_max = r_max_ + r, seg = 2 * L_max;
+  for (double z_hi = c0.z();; z_hi -= seg) {
+    const double z_lo = z_hi - seg;
+    grid_.for_each_candidate(Vec3(c0.x(), c0.y(), 0.5 * (z_hi + z_lo)), 0.5 * seg + L_max,
+                             [&](std::int32_t id) {
+                               const Vec3& q = centres_[id];
+                               const double L = radii_[id] + r;
+                               const double dx = c0.x() - q.x(), dy = c0.y() - q.y();
+                               if (dx * dx + dy * dy >= L * L) return;
+                               if ((c0 - q).norm() - L <= tol) return;  // touched at the start
+                               const double t = first_hit_fall_sphere(c0, q, L);
+                               if (t < best || (t == best && wall < 0 && id < sphere)) {
+                                 best = t;
+                                 sphere = id;
+                                 wall = -1;
+                               }
+                             });
+    if (best != kNoHit && c0.z() - best >= z_lo) break;
+    if (z_lo < 0) break;
+  }
+  return best;
+}
+
+Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
+  const double tol = params_.tolerance * r;
+  const double reach = r_max_ + r;
+  Placement out;
+  Vec3 c = start;
+  gather_half_ = -1;
+  std::vector<Contact> contacts;
+  std::vector<Vec3> normals;
+  std::vector<double> gaps;
+
+  while (out.events < params_.max_events_per_sphere) {
+    // Touched obstacles at the current position.
+    if (!covers(c, c) || gather_r_ != r) gather(c, reach, r);
+    contacts.clear();
+    normals.clear();
+    gaps.resize(local_.size());
+    for (int k = 0; k < static_cast<int>(local_.size()); ++k) {
+      gaps[k] = gap(local_[k], c, r);
+      if (gaps[k] <= tol) {
+        contacts.push_back(classify(k, c, r));
+        normals.push_back(contacts.back().normal);
+      }
+    }
+    const ConeProjection proj = project_gravity(normals);
+
+    Stage st;
+    st.c0 = c;
+    bool forced = false;  // a degenerate equilibrium left in a random direction
+    Vec3 v = proj.direction;
+    const int na = static_cast<int>(proj.active.size());
+    if (proj.at_rest()) {
+      bool flat = false;
+      for (int a : proj.active) flat = flat || contacts[a].shape == Shape::flat;
+      if (flat || na >= 3) {
+        out.rested = true;
+        out.centre = c;
+        out.supports = na;
+        out.on_flat = flat;
+        return out;
+      }
+      forced = true;
+    }
+
+    if (na == 0) {
+      st.kind = Stage::Kind::fall;
+    } else if (na == 1) {
+      const Contact& a = contacts[proj.active[0]];
+      st.kind = Stage::Kind::arc;
+      st.arc.centre = a.point;
+      st.arc.radius = (c - a.point).norm();
+      st.arc.e1 = (c - a.point) / st.arc.radius;
+      Vec3 e2 = v - v.dot(st.arc.e1) * st.arc.e1;
+      if (forced || e2.norm() < 1e-12) {
+        // Exactly on top of a support: any downhill great circle; draw its azimuth.
+        const double phi = 2 * M_PI * rng.uniform();
+        e2 = Vec3(std::cos(phi), std::sin(phi), 0);
+        e2 -= e2.dot(st.arc.e1) * st.arc.e1;
+      }
+      st.arc.e2 = e2.normalized();
+      // Support lost at the equator of the offset sphere (contact normal horizontal).
+      st.s_end = std::atan2(st.arc.e1.z(), -st.arc.e2.z());
+      if (!(st.s_end > 0)) st.s_end = 0.5 * M_PI;
+    } else {
+      // Two active supports (three only with dependent normals: keep the least parallel pair).
+      int ia = proj.active[0], ib = proj.active[1];
+      if (na > 2) {
+        double best = -1;
+        for (int x = 0; x < na; ++x)
+          for (int y = x + 1; y < na; ++y) {
+            const double s = normals[proj.active[x]].cross(normals[proj.active[y]]).norm();
+            if (s > best) { best = s; ia = proj.active[x]; ib = proj.active[y]; }
+          }
+      }
+      const Contact* a = &contacts[ia];
+      const Contact* b = &contacts[ib];
+      if (a->shape != Shape::pivot) std::swap(a, b);
+      if (a->shape != Shape::pivot) {
+        // Two vertical or flat constraints cannot carry a sphere: fall (defensive).
+        st.kind = Stage::Kind::fall;
+      } else if (b->shape == Shape::pivot || b->shape == Shape::plane) {
+        st.kind = Stage::Kind::arc;
+        Vec3 axis, o;
+        if (b->shape == Shape::pivot) {
+          axis = (b->point - a->point).normalized();
+          o = a->point + (c - a->point).dot(axis) * axis;
+        } else {
+          axis = b->normal;
+          o = a->point + (c - a->point).dot(axis) * axis;
+        }
+        st.arc.centre = o;
+        st.arc.radius = (c - o).norm();
+        st.arc.e1 = (c - o) / st.arc.radius;
+        Vec3 e2 = axis.cross(st.arc.e1).normalized();
+        if (forced) {
+          if (st.arc.e1.z() < 0) {  // bottom of the circle: a genuine two-support rest
+            out.rested = true;
+            out.centre = c;
+            out.supports = 2;
+            return out;
+          }
+          if (rng.uniform() < 0.5) e2 = -e2;  // exactly above the line of the two supports
+        } else if (e2.dot(v) < 0) {
+          e2 = -e2;
+        }
+        st.arc.e2 = e2;
+        const Vec3& e1 = st.arc.e1;
+        const double rho = st.arc.radius;
+        double s_end = std::min(M_PI, first_sign_change_trig(0.0, e2.z(), -e1.z(), M_PI));
+        // Support of one contact is lost where up lies in the plane of the other's normal and the
+        // tangent: det(e_z, n_other(theta), t(theta)) = A + B cos + C sin (see first_hit.hpp).
+        auto loss = [&](const Contact* other) {
+          Vec3 w0;
+          double rho_p;
+          if (other->shape == Shape::pivot) { w0 = o - other->point; rho_p = rho; }
+          else { w0 = other->normal; rho_p = 0.0; }
+          const double A = rho_p * kUp.dot(e1.cross(e2));
+          const double B = kUp.dot(w0.cross(e2)), C = -kUp.dot(w0.cross(e1));
+          return first_sign_change_trig(A, B, C, M_PI);
+        };
+        s_end = std::min({s_end, loss(a), loss(b)});
+        st.s_end = s_end;
+      } else if (b->shape == Shape::cylinder) {
+        st.kind = Stage::Kind::curve;
+        st.axis = b->point;
+        st.pivot = a->point;
+        st.L = (c - a->point).norm();
+        st.rho_c = std::hypot(c.x() - st.axis.x(), c.y() - st.axis.y());
+        st.psi0 = std::atan2(c.y() - st.axis.y(), c.x() - st.axis.x());
+        const Vec3 az(-std::sin(st.psi0), std::cos(st.psi0), 0);
+        const double sgn_n = b->normal.dot(Vec3(c.x() - st.axis.x(), c.y() - st.axis.y(), 0)) >= 0 ? 1.0 : -1.0;
+        if (forced) {
+          const double dz_plus = [&] { st.sigma = 1; return st.at(1e-4).z() - c.z(); }();
+          const double dz_minus = [&] { st.sigma = -1; return st.at(1e-4).z() - c.z(); }();
+          if (dz_plus >= 0 && dz_minus >= 0) {
+            out.rested = true;
+            out.centre = c;
+            out.supports = 2;
+            return out;
+          }
+          st.sigma = dz_plus < dz_minus ? 1.0 : -1.0;
+          if (dz_plus < 0 && dz_minus < 0 && rng.uniform() < 0.5) st.sigma = -st.sigma;
+        } else {
+          st.sigma = v.dot(az) >= 0 ? 1.0 : -1.0;
+        }
+        // The curve exists while the horizontal distance to the pivot stays below L.
+        const Vec3 u0(std::cos(st.psi0), std::sin(st.psi0), 0);
+        const Vec3 w(st.axis.x() - st.pivot.x(), st.axis.y() - st.pivot.y(), 0);
+        const double K = w.squaredNorm() + st.rho_c * st.rho_c - st.L * st.L;
+        const double Bd = 2 * st.rho_c * u0.dot(w), Cd = 2 * st.rho_c * st.sigma * az.dot(w);
+        if (K + Bd > -1e-9 * st.L * st.L) {
+          // The pivot is at its equator: it no longer carries; the sphere falls along the wall.
+          st.kind = Stage::Kind::fall;
+        }
+        double s_dom = first_sign_change_trig(K, Bd, Cd, M_PI);
+        s_dom = std::min(s_dom, M_PI) * (1 - 1e-9);
+        // End of the stage: descent stops or a multiplier vanishes.
+        auto ends = [&](double s) {
+          const Vec3 x = st.at(s), t = st.velocity(s).normalized();
+          const Vec3 na_ = (x - st.pivot).normalized();
+          const Vec3 nb_ = sgn_n * horizontal_unit(Vec3(x.x() - st.axis.x(), x.y() - st.axis.y(), 0));
+          const Vec3 up_perp = kUp - kUp.dot(t) * t;
+          const double cc = na_.dot(nb_), det = 1 - cc * cc;
+          const double b0 = na_.dot(up_perp), b1 = nb_.dot(up_perp);
+          const double mu_a = (b0 - cc * b1) / det, mu_b = (b1 - cc * b0) / det;
+          return std::min({mu_a, mu_b, -t.z()});
+        };
+        const double s_loss = first_sign_change(ends, s_dom, 24);
+        st.s_end = std::min(s_dom, s_loss);
+      } else {
+        st.kind = Stage::Kind::fall;
+      }
+    }
+
+    ++out.events;
+    if (st.kind == Stage::Kind::fall) {
+      int hit_sphere, hit_wall;
+      const double t = fall_hit(c, r, hit_sphere, hit_wall);
+      if (t == kNoHit) break;  // cannot happen: the floor is always below
+      c = st.at(t);
+      if (hit_wall >= 0) {
+        const WallPoint wp = closest_point(walls_.walls[hit_wall], c);
+        c = wp.point + r * wp.normal;
+      }
+      if (hit_sphere >= 0) {
+        const Vec3 q = centres_[hit_sphere];
+        c = q + (radii_[hit_sphere] + r) * (c - q).normalized();
+      }
+      gather(c, reach, r);
+      out.overlap_corrections += push_out(c, r);
+      continue;
+    }
+
+    // Arc or curve: make sure every obstacle the path can meet is in the local list.
+    Vec3 bc;
+    double br;
+    st.bounds(bc, br);
+    if (!covers(bc - Vec3::Constant(br), bc + Vec3::Constant(br))) {
+      gather(bc, std::max(br, 0.75 * reach), r);
+      gaps.resize(local_.size());
+      for (int k = 0; k < static_cast<int>(local_.size()); ++k) gaps[k] = gap(local_[k], c, r);
+    }
+
+    queue_.clear();
+    queue_.push({st.s_end, Event::Kind::stage_end, -1});
+    const int samples = st.kind == Stage::Kind::arc ? 16 : 24;
+    for (int k = 0; k < static_cast<int>(local_.size()); ++k) {
+      const Obstacle& o = local_[k];
+      const bool touching = gaps[k] <= tol;
+      double s = kNoHit;
+      if (!o.is_wall) {
+        const double reach_o = br + o.L;
+        if ((o.q - bc).squaredNorm() > reach_o * reach_o) continue;
+        if (st.kind == Stage::Kind::arc) {
+          s = first_hit_circle_sphere(st.arc, st.s_end, o.q, o.L, touching);
+        } else {
+          s = first_entry(
+              [&](double x, double& dg) {
+                Vec3 p, vel;
+                st.eval(x, p, vel);
+                const Vec3 d = p - o.q;
+                const double n = d.norm();
+                dg = d.dot(vel) / n;
+                return n - o.L;
+              },
+              st.s_end, samples, tol);
+        }
+      } else {
+        const Wall& w = walls_.walls[o.id];
+        if (std::holds_alternative<Floor>(w) && st.kind == Stage::Kind::arc) {
+          s = first_hit_circle_plane(st.arc, st.s_end, kUp, r, touching);
+        } else {
+          if (signed_distance(w, bc) - r > br + tol) continue;
+          s = first_entry(
+              [&](double x, double& dg) {
+                Vec3 p, vel;
+                st.eval(x, p, vel);
+                const WallPoint wp = closest_point(w, p);
+                dg = wp.normal.dot(vel);
+                return wp.distance - r;
+              },
+              st.s_end, samples, tol);
+        }
+      }
+      if (s <= st.s_end) queue_.push({s, Event::Kind::contact, k});
+    }
+    const Event e = queue_.pop();
+    if (trace_on()) {
+      std::fprintf(stderr, "ev %d kind %d na %d forced %d s_end %.3e s %.3e obst %d (%s) c %.9f %.9f %.9f\n",
+                   out.events, static_cast<int>(st.kind), na, forced, st.s_end, e.s, e.obstacle,
+                   e.obstacle >= 0 ? (local_[e.obstacle].is_wall ? "wall" : "sphere") : "-", c.x(), c.y(), c.z());
+      std::fprintf(stderr, "   local %zu br %.3e bc %.6f %.6f %.6f\n", local_.size(), br, bc.x(), bc.y(), bc.z());
+      for (const Contact& ct : contacts)
+        std::fprintf(stderr, "   contact shape %d n %.6f %.6f %.6f\n", static_cast<int>(ct.shape), ct.normal.x(), ct.normal.y(), ct.normal.z());
+    }
+    c = st.at(e.s);
+    if (e.kind == Event::Kind::contact) snap(local_[e.obstacle], c, r);
+    out.overlap_corrections += push_out(c, r);
+  }
+  out.rested = false;
+  out.centre = c;
+  return out;
+}
+
+}  // namespace packbed::drop

@@ -1,0 +1,136 @@
+#include "packers/drop/drop_packer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "core/input_error.hpp"
+#include "core/rng.hpp"
+#include "geometry/wall_set.hpp"
+#include "packers/drop/deposition.hpp"
+
+namespace packbed {
+namespace {
+
+// Entry positions for one radius: rejection sampling in the disk, and for scenes where admissible
+// spots are rare (narrow wedges, thick walls) a fallback list from a scan of the cross-section.
+class EntrySampler {
+ public:
+  EntrySampler(const drop::Deposition& bed, double R) : bed_(bed), R_(R) {}
+
+  bool draw(double r, Rng& rng, double& x, double& y) {
+    const double reach = R_ - r;
+    if (reach <= 0) return false;
+    auto& scan = scanned_[r];
+    if (!scan.done) {
+      for (int attempt = 0; attempt < 2000; ++attempt) {
+        rng.in_disk(reach, x, y);
+        if (bed_.admissible_entry(x, y, r)) return true;
+      }
+      // Rare: list the admissible points of a fine lattice once (walls only: the bed is not yet
+      // known to block them), then draw from them with a random offset.
+      const double h = r / 4;
+      for (double py = -reach; py <= reach; py += h)
+        for (double px = -reach; px <= reach; px += h)
+          if (px * px + py * py <= reach * reach && bed_.admissible_entry(px, py, r))
+            scan.points.emplace_back(px, py);
+      scan.done = true;
+      if (scan.points.empty()) return false;
+    }
+    if (scan.points.empty()) return false;
+    for (int attempt = 0; attempt < 200; ++attempt) {
+      const auto& p = scan.points[rng.below(scan.points.size())];
+      x = p.first + (rng.uniform() - 0.5) * r / 4;
+      y = p.second + (rng.uniform() - 0.5) * r / 4;
+      if (x * x + y * y <= reach * reach && bed_.admissible_entry(x, y, r)) return true;
+    }
+    const auto& p = scan.points[rng.below(scan.points.size())];
+    x = p.first;
+    y = p.second;
+    return bed_.admissible_entry(x, y, r);
+  }
+
+ private:
+  struct Scan {
+    bool done = false;
+    std::vector<std::pair<double, double>> points;
+  };
+  const drop::Deposition& bed_;
+  double R_;
+  std::map<double, Scan> scanned_;
+};
+
+}  // namespace
+
+DropResult drop_pack(const Scene& scene, const std::vector<double>& radii, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  DropResult result;
+  DropStats& stats = result.stats;
+  WallSet walls = build_walls(scene);
+  const double R = walls.radius;
+  double r_max = 0, volume = 0;
+  for (double r : radii) {
+    r_max = std::max(r_max, r);
+    volume += 4.0 / 3.0 * M_PI * r * r * r;
+  }
+  if (radii.empty()) {
+    result.packing.centres.resize(3, 0);
+    result.packing.radii.resize(0);
+    return result;
+  }
+  // Grid height: the expected bed (loose packing 0.5, the walls' share of the area ignored) or the
+  // fill height, whichever the run will reach.
+  double z_extent = volume / (0.5 * M_PI * R * R) + 4 * r_max;
+  if (scene.amount.fill_height) z_extent = std::min(z_extent, *scene.amount.fill_height + 8 * r_max);
+  z_extent = std::max(z_extent, 8 * r_max);
+
+  drop::Deposition bed(walls, r_max, z_extent, scene.drop);
+  EntrySampler entries(bed, R);
+  Rng rng(scene.seed * 0x9E3779B97F4A7C15ULL + 0xD1B54A32D192ED03ULL);
+  const auto total = static_cast<std::int64_t>(radii.size());
+
+  for (std::int64_t i = 0; i < total; ++i) {
+    const double r = radii[static_cast<std::size_t>(i)];
+    bool placed = false;
+    for (int attempt = 0; attempt <= scene.drop.max_redrops && !placed; ++attempt) {
+      double x, y;
+      if (!entries.draw(r, rng, x, y)) {
+        std::ostringstream s;
+        s << "no admissible entry position for a sphere of diameter " << 2 * r
+          << " m anywhere in the scene (walls leave no gap that wide)";
+        throw InputError("particles", s.str());
+      }
+      const Vec3 start(x, y, bed.release_height(x, y, r));
+      const drop::Placement p = bed.settle(start, r, rng);
+      stats.events += p.events;
+      stats.max_events_one_sphere = std::max<std::int64_t>(stats.max_events_one_sphere, p.events);
+      if (p.rested) {
+        bed.add(p.centre, r);
+        placed = true;
+      } else {
+        ++stats.redrops;
+      }
+    }
+    if (placed) ++stats.placed; else ++stats.abandoned;
+    if (progress && (i % 1000 == 999 || i + 1 == total)) progress(i + 1, total);
+    if (scene.amount.fill_height && (stats.placed % 64 == 0) &&
+        bed.bed_level() >= *scene.amount.fill_height) {
+      stats.reached_fill_height = true;
+      break;
+    }
+  }
+
+  const auto n = static_cast<Eigen::Index>(bed.centres().size());
+  result.packing.centres.resize(3, n);
+  result.packing.radii.resize(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    result.packing.centres.col(k) = bed.centres()[static_cast<std::size_t>(k)];
+    result.packing.radii[k] = bed.radii()[static_cast<std::size_t>(k)];
+  }
+  stats.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace packbed
