@@ -75,6 +75,12 @@ void resolve_inserts(Scene& s) {
     if (gap <= 0)
       throw InputError("inserts.thickness", num(t) + " m leaves no gap between tubes (gap D/(2n+1) = " +
                                                 num(D / (2 * in.count + 1)) + " m)");
+    // Cells between volume-less or thick tubes are annuli of width `gap` (and a disk of that diameter):
+    // a sphere wider than that fits nowhere. (Exact; finer cases are app/'s cell check.)
+    const double d_min = min_diameter(s.sizes);
+    if (d_min > gap)
+      throw InputError("particles.sizes", "a particle of diameter " + num(d_min) + " m fits into no cell: the gap between " +
+                                              std::to_string(in.count) + " inserts is only " + num(gap) + " m");
     in.radii = equidistant_radii(D, in.count);
     return;
   }
@@ -119,6 +125,13 @@ void resolve_plates(Scene& s) {
     throw InputError("plates.count", std::to_string(p.count) + " plates " + num(t) +
                                          " m thick do not fit: they close the container at the outer wall "
                                          "(need thickness < 2R sin(pi/m) = " + num(limit) + " m)");
+  // A sector's inscribed circle is narrower than its arc at the outer wall, so when that arc is below
+  // the smallest diameter no sector takes a particle (this also bounds m before angles are allocated).
+  const double arc = 2 * M_PI * R / p.count, d_min = min_diameter(s.sizes);
+  if (p.count > 1 && arc < d_min)
+    throw InputError("plates.count", std::to_string(p.count) + " plates do not fit: the sectors are " + num(arc) +
+                                         " m wide at the outer wall, narrower than the smallest particle (" +
+                                         num(d_min) + " m)");
   if (p.angles.empty()) {
     for (int k = 0; k < p.count; ++k) p.angles.push_back(2 * M_PI * k / p.count);
     return;

@@ -106,8 +106,12 @@ TEST_CASE("check: more plates than fit", "[unit]") {
 }
 
 TEST_CASE("check: particle larger than every cell", "[unit]") {
+  // Every particle wider than the gaps (caught in resolve) ...
   const Run r = expect_input_error("--preset a --inserts 7 --particle-diameter 0.01", "particles.sizes");
   CHECK_THAT(r.err, Contains("fits into no cell"));
+  // ... and only the largest class (3.5 mm) wider than the 3.43 mm gaps (the region-cell check).
+  const Run largest = expect_input_error("--preset b --inserts 17", "particles.sizes");
+  CHECK_THAT(largest.err, Contains("diameter 0.0035 m fits into no cell"));
   // Some cells too narrow but others fine: a warning naming them, and success.
   const Run ok = run("check --preset g --inserts 6 --plates 16");
   CHECK(ok.code == 0);

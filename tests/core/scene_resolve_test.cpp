@@ -141,6 +141,14 @@ TEST_CASE("validation names the key of each bad value", "[unit]") {
   CHECK(error_key(s) == "plates.count");
   s.plates.count = 150;  // 2R sin(pi/150) = 2.51 mm > 2 mm: fits
   CHECK(error_key(s) == "");
+  s = preset_scene("f", std::nullopt, 200);  // volume-less: sectors 1.9 mm wide at the wall, d >= 2.5 mm
+  CHECK(error_key(s) == "plates.count");
+  s = preset_scene("f", std::nullopt, 150);  // 2.51 mm: resolve lets it through (the cell check decides)
+  CHECK(error_key(s) == "");
+  s = preset_scene("a", 20);  // gap 120/41 = 2.93 mm < 3 mm
+  CHECK(error_key(s, &message) == "particles.sizes");
+  CHECK_THAT(message, Catch::Contains("fits into no cell"));
+  CHECK(error_key(preset_scene("a", 19)) == "");  // gap 3.08 mm
   s = base;
   s.particle_material.poisson_ratio = 0.5;
   CHECK(error_key(s) == "materials.particle.poisson_ratio");
