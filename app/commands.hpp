@@ -9,6 +9,7 @@ namespace packbed {
 
 // `packbed check [scene options] [--json] [--out DIR]`: the resolved scene as TOML (or JSON) on stdout.
 void add_check_command(CLI::App& app);
+void add_analyse_command(CLI::App& app);
 
 // The root run `packbed --method dem|drop ...`: pack, analyse, print a summary, write `out` if given.
 // Implemented in app/command_pack.cpp.

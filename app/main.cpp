@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   app.add_option("--out", out, "write particles, report and profiles into this directory");
   add_check_command(app);
+  add_analyse_command(app);
   app.require_subcommand(0, 1);
 
   try {
