@@ -10,6 +10,7 @@
 #include "porosity/cell_index.hpp"
 #include "porosity/cell_section.hpp"
 #include "porosity/correlations.hpp"
+#include "porosity/laguerre.hpp"
 #include "porosity/monte_carlo.hpp"
 #include "porosity/region.hpp"
 #include "porosity/sphere_locator.hpp"
@@ -385,6 +386,45 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
       st.mean_coordination += v;
     }
     if (!z.empty()) st.mean_coordination /= static_cast<double>(z.size());
+    if (options.laguerre) {
+      auto region_of = [&](const Vec3& x) { return x.z() < 0 || x.z() > level ? -1 : index.locate(x.x(), x.y()); };
+      auto domain_distance = [&](const Vec3& x) {
+        double dist = std::min(x.z(), level - x.z());
+        for (const Wall& wall : walls.walls)
+          if (!std::holds_alternative<Floor>(wall)) dist = std::min(dist, std::fabs(signed_distance(wall, x)));
+        return dist;
+      };
+      const porosity::LaguerreResult lg = porosity::laguerre_analysis(
+          packing, kept, refs, rep.bed_z_min, rep.bed_z_max, region_of, domain_distance, options.laguerre_clip_points,
+          scene.seed * 31ULL + 5);
+      st.laguerre = true;
+      st.laguerre_cells = static_cast<std::int64_t>(refs.size());
+      st.laguerre_hidden = lg.hidden;
+      st.local_packing_fraction_histogram.assign(static_cast<std::size_t>(std::lround(1 / st.local_packing_fraction_bin)), 0);
+      std::int64_t interior = 0;
+      for (std::size_t a = 0; a < refs.size(); ++a) {
+        const double phi = lg.local_packing_fraction[a];
+        st.local_packing_fraction_mean += phi;
+        if (lg.clipped[a]) ++st.laguerre_clipped;
+        else {
+          st.local_packing_fraction_interior_mean += phi;
+          ++interior;
+        }
+        const std::size_t b = std::min(st.local_packing_fraction_histogram.size() - 1,
+                                       static_cast<std::size_t>(phi / st.local_packing_fraction_bin));
+        ++st.local_packing_fraction_histogram[b];
+      }
+      if (!refs.empty()) st.local_packing_fraction_mean /= static_cast<double>(refs.size());
+      if (interior > 0) st.local_packing_fraction_interior_mean /= static_cast<double>(interior);
+      st.pore_diameter_bin = d / 40;
+      st.pore_diameter_histogram.assign(40, 0);
+      for (double pd : lg.pore_diameters) {
+        st.pore_diameter_mean += pd;
+        const std::size_t b = std::min<std::size_t>(39, static_cast<std::size_t>(pd / st.pore_diameter_bin));
+        ++st.pore_diameter_histogram[b];
+      }
+      if (!lg.pore_diameters.empty()) st.pore_diameter_mean /= static_cast<double>(lg.pore_diameters.size());
+    }
     rep.structure = st;
   }
 
@@ -482,6 +522,17 @@ nlohmann::json to_json(const AnalysisReport& r) {
                         {"order_criterion", "crystal-like: >= 7 solid bonds, bond solid when normalised q6 overlap > 0.7"},
                         {"contact_tolerance", s.contact_tolerance}, {"mean_coordination", s.mean_coordination},
                         {"coordination_histogram", s.coordination_histogram}};
+    if (s.laguerre)
+      out["structure"]["laguerre"] = {
+          {"cells", s.laguerre_cells}, {"clipped", s.laguerre_clipped}, {"hidden", s.laguerre_hidden},
+          {"clipping", "cells reaching a wall, the floor or the level: volume by Monte Carlo inside the free space"},
+          {"local_packing_fraction_mean", s.local_packing_fraction_mean},
+          {"local_packing_fraction_interior_mean", s.local_packing_fraction_interior_mean},
+          {"local_packing_fraction_bin", s.local_packing_fraction_bin},
+          {"local_packing_fraction_histogram", s.local_packing_fraction_histogram},
+          {"pore_diameter_mean", s.pore_diameter_mean}, {"pore_diameter_bin", s.pore_diameter_bin},
+          {"pore_diameter_histogram", s.pore_diameter_histogram},
+          {"pore_definition", "largest empty sphere at each regular-tetrahedron power centre"}};
   }
   out["correlations"] = {{"D_over_d", r.D_over_d}, {"jeschar", r.jeschar}, {"sonntag", r.sonntag},
                          {"sonntag_eps_inf", 0.375}, {"de_klerk", r.de_klerk}, {"de_klerk_eps_inf", 0.391}};

@@ -43,6 +43,8 @@ struct AnalysisOptions {
   bool structure = true;  // RDF, bond order, coordination
   // Monte Carlo points for the porosity against distance from the nearest wall (0 = skip).
   std::int64_t wall_distance_profile_points = 1'000'000;
+  bool laguerre = true;           // radical tessellation (with structure)
+  int laguerre_clip_points = 400; // Monte Carlo points per clipped cell
 };
 
 struct PorosityWindow {
@@ -80,6 +82,15 @@ struct StructureSummary {
   double contact_tolerance = 0.01;   // relative gap for a contact
   double mean_coordination = 0.0;
   std::vector<std::int64_t> coordination_histogram;  // index = number of contacts
+  // Laguerre (radical) tessellation, see porosity/laguerre.hpp.
+  bool laguerre = false;
+  std::int64_t laguerre_cells = 0, laguerre_clipped = 0, laguerre_hidden = 0;
+  double local_packing_fraction_mean = 0.0;           // all reference cells
+  double local_packing_fraction_interior_mean = 0.0;  // unclipped cells only (exact volumes)
+  double local_packing_fraction_bin = 0.02;
+  std::vector<std::int64_t> local_packing_fraction_histogram;  // bins [k, k+1) * bin over [0, 1]
+  double pore_diameter_mean = 0.0, pore_diameter_bin = 0.0;    // [m]
+  std::vector<std::int64_t> pore_diameter_histogram;           // bins [k, k+1) * bin
 };
 
 struct AnalysisReport {

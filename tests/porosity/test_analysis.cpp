@@ -193,6 +193,10 @@ TEST_CASE("report JSON keys and CSV headers", "[unit]") {
     CHECK(j["porosity"]["cells"][0].contains(key));
   CHECK(j["porosity"]["overlap"].contains("total_volume"));
   CHECK(j.contains("structure"));
+  REQUIRE(j["structure"].contains("laguerre"));
+  const double phi = j["structure"]["laguerre"]["local_packing_fraction_mean"].get<double>();
+  CHECK(phi > 0.1);
+  CHECK(phi < M_PI / (3 * std::sqrt(2.0)));
   CHECK(j.contains("correlations"));
   CHECK(j.contains("permeability"));
   std::ostringstream a, b;
