@@ -99,7 +99,8 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   dem::StepperSettings settings;
   settings.dt = st.dt_s;
   settings.gravity = Vec3(0, 0, -prm.gravity);
-  settings.skin = prm.skin > 0 ? prm.skin : 0.25 * 2 * r_min;
+  // 0.1 d: on the 45 mm bench 0.05-0.25 d were within 10 % of each other, 0.1 d the cheapest.
+  settings.skin = prm.skin > 0 ? prm.skin : 0.1 * 2 * r_min;
   settings.threads = threads;
   const double fall_speed = std::sqrt(prm.initial_velocity * prm.initial_velocity + 2 * prm.gravity * slab.z_max);
   settings.speed_limit = std::max(1.0, 4 * fall_speed);

@@ -86,6 +86,9 @@ void Stepper<Model>::evaluate_forces(double history_dt) {
   std::vector<ThreadTally> tally(nt);
   const double cap = settings_.overlap_cap;
   const Vec3 g = settings_.gravity;
+  // Local copies: the compiler may then hoist the laws' constant factors out of the loop (no aliasing
+  // with the force arrays).
+  const Params pp = pp_, pw = pw_;
   const Eigen::Matrix3Xd& x = p_.position;
   const Eigen::Matrix3Xd& v = p_.velocity;
   const Eigen::Matrix3Xd& w = p_.angular_velocity;
@@ -141,7 +144,7 @@ void Stepper<Model>::evaluate_forces(double history_dt) {
         // Lever arms from the true overlap so that c_i + c_j = |x_i - x_j|: with the torques below
         // the pair then conserves angular momentum exactly, capped or not.
         const double ci = ri - 0.5 * overlap, cj = rj - 0.5 * overlap;
-        const auto res = Model::evaluate(pp_, geo, vi - v.col(j), ci * wi + cj * w.col(j),
+        const auto res = Model::evaluate(pp, geo, vi - v.col(j), ci * wi + cj * w.col(j),
                                          pair_history[k], history_dt);
         fi += res.force;
         force.col(j) -= res.force;
@@ -170,7 +173,7 @@ void Stepper<Model>::evaluate_forces(double history_dt) {
         }
         s.max_overlap_rel = std::max(s.max_overlap_rel, overlap / (2 * ri));
         const double ci = std::max(0.0, ri - 0.5 * overlap);
-        const auto res = Model::evaluate(pw_, geo, vi, ci * wi, wall_history[k], history_dt);
+        const auto res = Model::evaluate(pw, geo, vi, ci * wi, wall_history[k], history_dt);
         fi += res.force;
         ti -= ci * geo.normal.cross(res.tangential);
         ++s.walls;

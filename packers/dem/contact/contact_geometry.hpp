@@ -6,6 +6,14 @@
 
 #include "core/vec.hpp"
 
+// Contact laws are evaluated in the innermost loop; GCC declines to inline them on size alone,
+// which costs about a third of the step time.
+#if defined(__GNUC__)
+#define PACKBED_DEM_INLINE inline __attribute__((always_inline))
+#else
+#define PACKBED_DEM_INLINE inline
+#endif
+
 namespace packbed::dem {
 
 struct ContactGeometry {

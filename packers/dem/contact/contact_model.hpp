@@ -24,7 +24,7 @@ struct ContactModel {
 
   // v_rel = v_i - v_j (centre velocities); w_arm = c_i w_i + c_j w_j with c = R - delta/2 (the lever
   // arm LIGGGHTS uses for pairs and walls alike). Surface slip velocity: v_t + n x w_arm.
-  static Result evaluate(const Params& p, const ContactGeometry& g, const Vec3& v_rel, const Vec3& w_arm,
+  PACKBED_DEM_INLINE static Result evaluate(const Params& p, const ContactGeometry& g, const Vec3& v_rel, const Vec3& w_arm,
                          History& history, double dt) {
     const double v_n = v_rel.dot(g.normal);
     const typename Normal::Result nr = Normal::evaluate(p.normal, g, v_n);

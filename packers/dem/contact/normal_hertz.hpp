@@ -32,7 +32,7 @@ struct NormalHertz {
   // Cost of the choice: with the clamp the contact ends early and the effective restitution is higher
   // than e for very dissipative contacts (e = 0.3 -> 0.40, 0.5 -> 0.55, 0.7 -> 0.72, >= 0.9 within
   // 0.01; tests/dem/test_hertz_impact.cpp); without it, e is recovered exactly. Nothing changes at rest.
-  static Result evaluate(const Params& p, const ContactGeometry& g, double v_n) {
+  PACKBED_DEM_INLINE static Result evaluate(const Params& p, const ContactGeometry& g, double v_n) {
     Result r;
     r.sqrt_rd = std::sqrt(g.r_eff * g.overlap);
     r.sqrt_sqrt_rd_m = std::sqrt(r.sqrt_rd * g.m_eff);

@@ -22,7 +22,7 @@ struct TangentialHistory {
 
   // v_t: relative tangential velocity of the surfaces at the contact point.
   // k_t = S_t = 8 G* sqrt(R* delta), gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*).
-  static Vec3 evaluate(const Params& p, const ContactGeometry& g, const NormalHertz::Result& nr,
+  PACKBED_DEM_INLINE static Vec3 evaluate(const Params& p, const ContactGeometry& g, const NormalHertz::Result& nr,
                        const Vec3& v_t, History& xi, double dt) {
     xi += v_t * dt;
     xi -= xi.dot(g.normal) * g.normal;

@@ -1,0 +1,71 @@
+// DEM speed on the LIGGGHTS comparison scene: 3,500 glass spheres of 3.2 mm dropped at once (a cloud)
+// into a 45 mm cylinder, dt = 5e-6 s. Prints microseconds per particle-step for each thread count.
+//   bench_dem [physical_time_s=0.5] [threads=1,2] [dt=5e-6] [count=3500] [skin_m=0 (default 0.25 d)]
+// CPU time is printed beside wall time: on a shared machine wall time includes waiting for a core.
+#include <ctime>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+#include "packers/dem/dem_packer.hpp"
+
+using namespace packbed;
+
+namespace {
+double cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double physical_time = argc > 1 ? std::atof(argv[1]) : 0.5;
+  std::vector<int> thread_counts;
+  {
+    std::stringstream list(argc > 2 ? argv[2] : "1,2");
+    std::string item;
+    while (std::getline(list, item, ',')) thread_counts.push_back(std::atoi(item.c_str()));
+  }
+  const double dt = argc > 3 ? std::atof(argv[3]) : 5e-6;
+  const int count = argc > 4 ? std::atoi(argv[4]) : 3500;
+  const double skin = argc > 5 ? std::atof(argv[5]) : 0.0;
+
+  Scene scene;
+  scene.name = "bench_dem_45mm";
+  scene.container.diameter = 0.045;
+  scene.container.height = 0.25;
+  scene.sizes.classes = {{3.2e-3, 1.0}};
+  scene.amount.count = count;
+  scene.particle_material = Material{"glass", 1e8, 0.23, 2500};
+  scene.wall_material = scene.particle_material;
+  scene.particle_particle = ContactLaw{0.19, 0.93};
+  scene.particle_wall = ContactLaw{0.19, 0.93};
+  scene.dem.dt = dt;
+  scene.dem.pouring = DemParameters::Pouring::cloud;
+  scene.dem.max_time = physical_time;
+  scene.dem.skin = skin;
+  scene.dem.settle_kinetic_energy = 0;  // run the full physical time: same work as the LIGGGHTS run
+  const std::vector<double> radii(count, 1.6e-3);
+
+  std::printf("# bench_dem: %d spheres d = 3.2 mm, 45 mm cylinder, cloud, dt = %g s, %g s physical\n", count, dt,
+              physical_time);
+  std::printf("threads  steps  pack_s  us_per_particle_step  cpu_us_per_particle_step  ke_per_sphere_J  "
+              "max_overlap_rel  final_overlap_rel\n");
+  for (int t : thread_counts) {
+    const double cpu0 = cpu_seconds();
+    const DemResult r = dem_pack(scene, radii, t);
+    const double cpu = cpu_seconds() - cpu0;
+    const DemStats& s = r.stats;
+    const double particle_steps = s.pack_s / s.per_particle_step_s;
+    std::printf("%7d %6lld %7.2f %21.4f %25.4f %16.3e %16.4f %18.5f\n", t, static_cast<long long>(s.steps), s.pack_s,
+                s.per_particle_step_s * 1e6, cpu / particle_steps * 1e6, s.final_kinetic_energy / s.inserted,
+                s.max_overlap_rel, s.final_max_overlap_rel);
+    for (const auto& w : s.warnings) std::printf("#   %s\n", w.c_str());
+    std::fflush(stdout);
+  }
+  return 0;
+}
