@@ -5,6 +5,7 @@ function(packbed_add_test_suite name)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 packbed_warnings ${ARGN})
   target_compile_definitions(${name} PRIVATE PACKBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PACKBED_BINARY="$<TARGET_FILE:packbed>")
+  add_dependencies(${name} packbed)  # end-to-end tests run the real binary
   catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 600)
 endfunction()
 

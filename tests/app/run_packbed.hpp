@@ -1,0 +1,44 @@
+#pragma once
+// Runs the real packbed binary (PACKBED_BINARY) with captured stdout/stderr, for end-to-end tests.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace packbed::testing {
+
+struct BinaryRun {
+  int code = -1;
+  std::string out, err;
+};
+
+// A scratch directory private to this test process.
+inline std::filesystem::path scratch_dir() {
+  const auto dir = std::filesystem::temp_directory_path() / ("packbed_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline BinaryRun run_packbed(const std::string& args) {
+  const auto out = scratch_dir() / "stdout.txt", err = scratch_dir() / "stderr.txt";
+  const std::string command = std::string("'") + PACKBED_BINARY + "' " + args + " >'" + out.string() +
+                              "' 2>'" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  BinaryRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+}  // namespace packbed::testing
