@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <vector>
 
@@ -21,6 +22,10 @@
 using namespace packbed;
 
 namespace {
+
+// Process CPU time (all threads): on a shared, loaded machine wall time / threads overstates nothing
+// and CPU time / threads is what an idle machine would show.
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -90,20 +95,34 @@ void run(const char* label, Scene scene, int threads) {
   scene.analysis.profile_bin = outer_face_radius(scene) / 400;
   AnalysisOptions o;
   o.structure = false;
+  o.wall_distance_profile_points = 0;
   AnalysisReport r;
-  double best = 1e9;
+  double best = 1e9, best_cpu = 1e9;
   for (int rep = 0; rep < 3; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     r = analyse(p, scene, o);
     best = std::min(best, seconds_since(t0));
+    best_cpu = std::min(best_cpu, cpu_seconds() - c0);
   }
-  std::printf("  exact report (5 windows, %zu cells, %zu-point profile), %d threads: %.3f s  bulk %.4f +- %.4f level %.1f mm\n",
-              r.cells.size(), r.profile.size(), threads, best, r.bulk_mean, r.bulk_std, r.level * 1e3);
-  o.structure = true;
+  std::printf("  exact report (5 windows, %zu cells, %zu-point profile), %d threads: %.3f s wall (best of 3), %.3f s CPU  bulk %.4f +- %.4f level %.1f mm\n",
+              r.cells.size(), r.profile.size(), threads, best, best_cpu, r.bulk_mean, r.bulk_std, r.level * 1e3);
+  o.wall_distance_profile_points = 1'000'000;
   auto t1 = std::chrono::steady_clock::now();
   r = analyse(p, scene, o);
-  std::printf("  with structure (RDF, q4/q6, coordination): %.3f s  q6 %.3f crystal %.3f\n", seconds_since(t1),
+  std::printf("  + nearest-wall profile (1e6 MC points): %.3f s\n", seconds_since(t1));
+  o.structure = true;
+  o.laguerre = false;
+  t1 = std::chrono::steady_clock::now();
+  r = analyse(p, scene, o);
+  std::printf("  + structure (RDF, q4/q6, coordination): %.3f s  q6 %.3f crystal %.3f\n", seconds_since(t1),
               r.structure->q6_mean, r.structure->crystal_fraction);
+  o.laguerre = true;
+  t1 = std::chrono::steady_clock::now();
+  r = analyse(p, scene, o);
+  std::printf("  + Laguerre tessellation: %.3f s  local packing fraction %.4f (interior %.4f), %lld of %lld cells clipped\n",
+              seconds_since(t1), r.structure->local_packing_fraction_mean, r.structure->local_packing_fraction_interior_mean,
+              static_cast<long long>(r.structure->laguerre_clipped), static_cast<long long>(r.structure->laguerre_cells));
   // Monte Carlo: 10^7 points in one 30 mm window.
   std::vector<std::int32_t> all;
   const porosity::SphereLocator locator(p, all);
@@ -119,9 +138,10 @@ void run(const char* label, Scene scene, int threads) {
   };
   const PorosityWindow& w = r.windows[2];
   auto t2 = std::chrono::steady_clock::now();
+  const double c2 = cpu_seconds();
   const auto mc = porosity::monte_carlo_porosity(locator, in_free, outer_face_radius(scene), w.z_min, w.z_max, 10'000'000, 7);
-  std::printf("  Monte Carlo 1e7 points, %d threads: %.3f s  eps %.5f +- %.5f (exact %.5f)\n", threads, seconds_since(t2),
-              mc.porosity, mc.standard_error, w.exact_porosity);
+  std::printf("  Monte Carlo 1e7 points, %d threads: %.3f s wall, %.3f s CPU  eps %.5f +- %.5f (exact %.5f)\n", threads,
+              seconds_since(t2), cpu_seconds() - c2, mc.porosity, mc.standard_error, w.exact_porosity);
 }
 
 }  // namespace

@@ -289,7 +289,9 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
   // Monte Carlo windows, when selected: mc_points shared evenly by the windows.
   rep.bulk_mean = rep.exact_bulk_mean;
   rep.bulk_std = rep.exact_bulk_std;
-  const porosity::SphereLocator locator(packing, kept);
+  // Built only for the Monte Carlo parts.
+  std::optional<porosity::SphereLocator> locator;
+  if (rep.method == "mc" || options.wall_distance_profile_points > 0) locator.emplace(packing, kept);
   porosity::FreeSpace in_free;
   in_free.contains = [&](double x, double y) {
     const int k = index.locate(x, y);
@@ -323,7 +325,7 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
     double var_sum = 0.0;
     for (int w = 0; w < nw; ++w) {
       PorosityWindow& win = rep.windows[static_cast<std::size_t>(w)];
-      const auto res = porosity::monte_carlo_porosity(locator, in_free, R, win.z_min, win.z_max, per_window,
+      const auto res = porosity::monte_carlo_porosity(*locator, in_free, R, win.z_min, win.z_max, per_window,
                                                       scene.seed * 1000003ULL + static_cast<std::uint64_t>(w));
       win.mc_porosity = res.porosity;
       win.mc_standard_error = res.standard_error;
@@ -345,7 +347,7 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
   rep.profile = porosity::surface_profile(packing, kept, scene, rep.bed_z_min, rep.bed_z_max, rep.profile_bin);
   if (options.wall_distance_profile_points > 0) {
     rep.wall_profile_bin = std::max(rep.profile_bin, d / 20);
-    rep.wall_profile = porosity::wall_distance_profile(locator, in_free, wall_distance, R, rep.bed_z_min, rep.bed_z_max,
+    rep.wall_profile = porosity::wall_distance_profile(*locator, in_free, wall_distance, R, rep.bed_z_min, rep.bed_z_max,
                                                        rep.wall_profile_bin, R, options.wall_distance_profile_points,
                                                        scene.seed * 7919ULL + 17);
   }

@@ -13,19 +13,35 @@ std::vector<WallDistanceBin> wall_distance_profile(const SphereLocator& spheres,
                                                    double max_distance, std::int64_t points, std::uint64_t seed) {
   const int nb = std::max(1, static_cast<int>(std::ceil(max_distance / bin)));
   std::vector<std::int64_t> total(static_cast<std::size_t>(nb), 0), solid(static_cast<std::size_t>(nb), 0);
-  // Fixed chunks, one stream each: reproducible for any thread count.
-  const std::int64_t chunk = 1 << 15, chunks = (points + chunk - 1) / chunk;
+  // Stratified as in monte_carlo_porosity: ~4 mm blocks meeting the circle share the points, block k
+  // draws from its own stream, so the result is reproducible for any thread count and each block's
+  // sphere look-ups stay in cache.
+  const double block = 4e-3;
+  const int nx = std::max(1, static_cast<int>(std::ceil(2 * bound_radius / block)));
+  const int nz = std::max(1, static_cast<int>(std::ceil((z_max - z_min) / block)));
+  const double bx = 2 * bound_radius / nx, bz = (z_max - z_min) / nz;
   const double R2 = bound_radius * bound_radius;
+  std::vector<std::int64_t> active;
+  for (std::int64_t k = 0; k < static_cast<std::int64_t>(nx) * nx; ++k) {
+    const double x0 = -bound_radius + static_cast<int>(k % nx) * bx, y0 = -bound_radius + static_cast<int>(k / nx) * bx;
+    const double ex = std::max(0.0, std::max(x0, -(x0 + bx))), ey = std::max(0.0, std::max(y0, -(y0 + bx)));
+    if (ex * ex + ey * ey < R2)
+      for (int l = 0; l < nz; ++l) active.push_back(k + static_cast<std::int64_t>(nx) * nx * l);
+  }
+  const std::int64_t blocks = static_cast<std::int64_t>(active.size());
+  const std::int64_t base = points / blocks, extra = points % blocks;
 #pragma omp parallel
   {
     std::vector<std::int64_t> t(static_cast<std::size_t>(nb), 0), s(static_cast<std::size_t>(nb), 0);
-#pragma omp for schedule(dynamic, 4)
-    for (std::int64_t k = 0; k < chunks; ++k) {
+#pragma omp for schedule(dynamic, 16)
+    for (std::int64_t a = 0; a < blocks; ++a) {
+      const std::int64_t k = active[static_cast<std::size_t>(a)];
+      const double x0 = -bound_radius + static_cast<int>(k % nx) * bx, y0 = -bound_radius + static_cast<int>((k / nx) % nx) * bx;
+      const double z0 = z_min + static_cast<int>(k / (static_cast<std::int64_t>(nx) * nx)) * bz;
       Rng rng(seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(k) * 0xbf58476d1ce4e5b9ULL + 1);
-      const std::int64_t n = std::min(chunk, points - k * chunk);
+      const std::int64_t n = base + (a < extra ? 1 : 0);
       for (std::int64_t q = 0; q < n; ++q) {
-        const double x = rng.uniform(-bound_radius, bound_radius), y = rng.uniform(-bound_radius, bound_radius);
-        const double z = rng.uniform(z_min, z_max);
+        const double x = x0 + bx * rng.uniform(), y = y0 + bx * rng.uniform(), z = z0 + bz * rng.uniform();
         if (x * x + y * y > R2 || !free_space.contains(x, y)) continue;
         const int b = static_cast<int>(wall_distance(x, y) / bin);
         if (b < 0 || b >= nb) continue;
