@@ -1,5 +1,6 @@
 #include "core/packing_io.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -200,7 +201,8 @@ Packing read_columns(LineReader& in, std::string line) {
     if (first && !parse_number(t[0], probe)) {
       ix = iy = iz = is = -1;
       for (int i = 0; i < static_cast<int>(t.size()); ++i) {
-        const std::string& n = t[static_cast<std::size_t>(i)];
+        std::string n = t[static_cast<std::size_t>(i)];
+        for (char& ch : n) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
         if (n == "x") ix = i;
         if (n == "y") iy = i;
         if (n == "z") iz = i;

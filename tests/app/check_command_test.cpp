@@ -8,6 +8,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/scene_file.hpp"
 
 using Catch::Contains;
@@ -153,6 +155,12 @@ TEST_CASE("check echoes a re-loadable resolved scene and writes it with --out", 
   const Run preset = run("check --preset b");
   CHECK(file.code == 0);
   CHECK(file.out == preset.out);
+  const Run json = run("check --preset g --json");
+  REQUIRE(json.code == 0);
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  CHECK(j["inserts"]["radii"].size() == 3);
+  CHECK(j["plates"]["angles"].size() == 8);
+  CHECK(j["particles"]["count"] == 40000);
   fs::remove_all(out_dir);
 }
 

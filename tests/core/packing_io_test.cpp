@@ -78,6 +78,13 @@ TEST_CASE("LIGGGHTS dumps with diameter, scaled coordinates and several snapshot
   CHECK(p.radii(1) == Approx(0.003));
 }
 
+TEST_CASE("CSV with other column names and order", "[unit]") {
+  const Packing p = read_packing(temp_file("cols", "id,D,Z,Y,X\n1,0.004,0.3,0.2,0.1\n"));
+  REQUIRE(p.size() == 1);
+  CHECK(p.centres.col(0) == Vec3(0.1, 0.2, 0.3));
+  CHECK(p.radii(0) == 0.002);
+}
+
 TEST_CASE("plain x y z r files with comments", "[unit]") {
   const Packing p = read_packing(temp_file("xyzr", "# a comment\n0 0 0.001 0.001\n\n0.01 0 0.001 0.0015  # tail\n"));
   REQUIRE(p.size() == 2);
