@@ -345,6 +345,15 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
   // Radial profile over the bed span.
   rep.profile_bin = ap.profile_bin > 0 ? ap.profile_bin : d / 40;
   rep.profile = porosity::surface_profile(packing, kept, scene, rep.bed_z_min, rep.bed_z_max, rep.profile_bin);
+  if (options.shell_profile) {
+    std::vector<RegionCell> shell_cells;
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      if (included[k]) shell_cells.push_back(cells[k]);
+    rep.shell_profile = porosity::shell_profile(packing, kept, shell_cells, R, rep.bed_z_min, rep.bed_z_max, rep.profile_bin);
+  }
+  if (options.window_profiles)
+    for (const PorosityWindow& w : rep.windows)
+      rep.window_profiles.push_back(porosity::surface_profile(packing, kept, scene, w.z_min, w.z_max, rep.profile_bin));
   if (options.wall_distance_profile_points > 0) {
     rep.wall_profile_bin = std::max(rep.profile_bin, d / 20);
     rep.wall_profile = porosity::wall_distance_profile(*locator, in_free, wall_distance, R, rep.bed_z_min, rep.bed_z_max,
@@ -509,6 +518,8 @@ nlohmann::json to_json(const AnalysisReport& r) {
                     {"max_depth", r.max_overlap}, {"subtracted", r.overlaps_subtracted}};
   por["profile"] = {{"method", "surface"}, {"reference", "outer wall"}, {"bin", r.profile_bin},
                     {"points", r.profile.size()}};
+  if (!r.shell_profile.empty()) por["shell_profile"] = {{"method", "shell (exact)"}, {"bin", r.profile_bin}, {"points", r.shell_profile.size()}};
+  if (!r.window_profiles.empty()) por["window_profiles"] = r.window_profiles.size();
   por["wall_profile"] = {{"method", "shell (Monte Carlo)"}, {"reference", "nearest wall"}, {"bin", r.wall_profile_bin},
                          {"points", r.wall_profile.size()}};
   por["particles"] = {{"mean_diameter", r.mean_diameter}, {"sauter_diameter", r.sauter_diameter},
@@ -549,6 +560,26 @@ void write_profile_csv(std::ostream& out, const AnalysisReport& r) {
   out << "distance_m,porosity\n";
   out.precision(10);
   for (const porosity::ProfilePoint& p : r.profile) out << p.distance << ',' << p.porosity << '\n';
+}
+
+void write_shell_profile_csv(std::ostream& out, const AnalysisReport& r) {
+  out << "distance_m,porosity\n";
+  out.precision(10);
+  for (const porosity::ProfilePoint& p : r.shell_profile) out << p.distance << ',' << p.porosity << '\n';
+}
+
+void write_window_profiles_csv(std::ostream& out, const AnalysisReport& r) {
+  out << "distance_m";
+  for (std::size_t w = 0; w < r.window_profiles.size(); ++w) out << ",window_" << w + 1;
+  out << '\n';
+  out.precision(10);
+  if (r.window_profiles.empty()) return;
+  // Same sampling for every window (same walls, same spacing), so rows line up.
+  for (std::size_t k = 0; k < r.window_profiles[0].size(); ++k) {
+    out << r.window_profiles[0][k].distance;
+    for (const auto& prof : r.window_profiles) out << ',' << (k < prof.size() ? prof[k].porosity : std::nan(""));
+    out << '\n';
+  }
 }
 
 void write_wall_profile_csv(std::ostream& out, const AnalysisReport& r) {

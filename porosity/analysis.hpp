@@ -43,6 +43,8 @@ struct AnalysisOptions {
   bool structure = true;  // RDF, bond order, coordination
   // Monte Carlo points for the porosity against distance from the nearest wall (0 = skip).
   std::int64_t wall_distance_profile_points = 1'000'000;
+  bool shell_profile = false;     // exact annular-shell profile beside the surface one (slower)
+  bool window_profiles = false;   // surface profile of each control window as well
   bool laguerre = true;           // radical tessellation (with structure)
   int laguerre_clip_points = 400; // Monte Carlo points per clipped cell
 };
@@ -117,6 +119,8 @@ struct AnalysisReport {
 
   std::vector<porosity::ProfilePoint> profile;  // against distance from the outer wall (surface method)
   double profile_bin = 0.0;
+  std::vector<porosity::ProfilePoint> shell_profile;  // exact annular shells, same bin (option)
+  std::vector<std::vector<porosity::ProfilePoint>> window_profiles;  // surface method per window (option)
   std::vector<porosity::WallDistanceBin> wall_profile;  // against distance from the nearest wall (shell, MC)
   double wall_profile_bin = 0.0;
 
@@ -140,6 +144,9 @@ nlohmann::json to_json(const AnalysisReport& report);
 
 void write_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity
 void write_rdf_csv(std::ostream& out, const AnalysisReport& report);      // r_m,g
+void write_shell_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity
+// distance_m,window_1,...,window_n (surface method per control window)
+void write_window_profiles_csv(std::ostream& out, const AnalysisReport& report);
 void write_wall_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity,standard_error
 std::string profile_svg(const AnalysisReport& report);
 std::string rdf_svg(const AnalysisReport& report);

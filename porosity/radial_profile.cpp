@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "geometry/wall_set.hpp"
+#include "porosity/cell_section.hpp"
 #include "porosity/gauss_legendre.hpp"
+#include "porosity/region.hpp"
 
 namespace packbed::porosity {
 namespace {
@@ -113,6 +115,58 @@ std::vector<ProfilePoint> surface_profile(const Packing& packing, const std::vec
     }
     const double free_area = 2 * M_PI * p.radius * (z_max - z_min) * free_fraction;
     p.porosity = 1.0 - solid / free_area;
+  }
+  points.erase(std::remove_if(points.begin(), points.end(), [](const ProfilePoint& p) { return std::isnan(p.porosity); }),
+               points.end());
+  return points;
+}
+
+std::vector<ProfilePoint> shell_profile(const Packing& packing, const std::vector<std::int32_t>& ids_in,
+                                        const std::vector<RegionCell>& cells, double R, double z_min, double z_max,
+                                        double spacing) {
+  std::vector<std::int32_t> ids = ids_in;
+  if (ids.empty())
+    for (std::int32_t i = 0; i < static_cast<std::int32_t>(packing.size()); ++i) ids.push_back(i);
+  std::vector<std::pair<double, std::int32_t>> by_c;
+  double r_max = 0.0;
+  for (std::int32_t i : ids) {
+    const double z = packing.centres(2, i), r = packing.radii[i];
+    if (z + r <= z_min || z - r >= z_max) continue;
+    by_c.push_back({std::hypot(packing.centres(0, i), packing.centres(1, i)), i});
+    r_max = std::max(r_max, r);
+  }
+  std::sort(by_c.begin(), by_c.end());
+  std::vector<CrossSection> sections;
+  for (const RegionCell& c : cells) sections.push_back(cell_section(c));
+  const int n = std::max(1, static_cast<int>(std::ceil(R / spacing - 1e-9)));
+  std::vector<ProfilePoint> points(static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int k = 0; k < n; ++k) {
+    const double rho2 = R - k * spacing, rho1 = std::max(0.0, R - (k + 1) * spacing);
+    // The shell's part of every cell: the cell's pieces with their radial range clipped.
+    CrossSection shell;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (cells[c].r_max <= rho1 || cells[c].r_min >= rho2) continue;
+      for (SignedPiece p : sections[c].pieces) {
+        p.piece.a_min = std::max(p.piece.a_min, rho1);
+        p.piece.a_max = std::min(p.piece.a_max, rho2);
+        if (p.piece.a_max > p.piece.a_min) shell.pieces.push_back(p);
+      }
+    }
+    ProfilePoint& out = points[static_cast<std::size_t>(k)];
+    out.distance = (k + 0.5) * spacing;
+    out.radius = 0.5 * (rho1 + rho2);
+    const double free_volume = area(shell) * (z_max - z_min);
+    if (!(free_volume > 0)) {
+      out.porosity = std::nan("");
+      continue;
+    }
+    const Region region{z_min, z_max, shell};
+    auto it = std::lower_bound(by_c.begin(), by_c.end(), std::make_pair(rho1 - r_max, std::int32_t(-1)));
+    double solid = 0.0;
+    for (; it != by_c.end() && it->first < rho2 + r_max; ++it)
+      solid += sphere_volume_in(region, packing.centres.col(it->second), packing.radii[it->second]);
+    out.porosity = 1.0 - solid / free_volume;
   }
   points.erase(std::remove_if(points.begin(), points.end(), [](const ProfilePoint& p) { return std::isnan(p.porosity); }),
                points.end());

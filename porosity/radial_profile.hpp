@@ -8,6 +8,7 @@
 #include "core/packing.hpp"
 #include "core/scene.hpp"
 #include "core/vec.hpp"
+#include "geometry/region_cells.hpp"
 
 namespace packbed::porosity {
 
@@ -25,6 +26,13 @@ double wall_fraction_on_circle(const Scene& scene, double rho);
 // radii inside thick tube material are skipped. Only the spheres in `ids` (all when empty) count.
 std::vector<ProfilePoint> surface_profile(const Packing& packing, const std::vector<std::int32_t>& ids,
                                           const Scene& scene, double z_min, double z_max, double spacing);
+
+// Shell method: the exact porosity of each thin annular shell [R - (k+1) spacing, R - k spacing]
+// over [z_min, z_max] within the given cells (wall material and cells left out do not count);
+// `distance` and `radius` are the shell's mid-points. Smoother and coarser than the surface method.
+std::vector<ProfilePoint> shell_profile(const Packing& packing, const std::vector<std::int32_t>& ids,
+                                        const std::vector<RegionCell>& cells, double outer_radius, double z_min,
+                                        double z_max, double spacing);
 
 // Area of the cylinder {r = rho, z_min <= z <= z_max} inside one sphere [m^2].
 double sphere_area_on_cylinder(const Vec3& centre, double radius, double rho, double z_min, double z_max);

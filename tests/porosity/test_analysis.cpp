@@ -234,3 +234,30 @@ TEST_CASE("nearest-wall shell profile matches the surface profile when the outer
   }
   CHECK(compared >= 5);
 }
+
+TEST_CASE("shell profile: exact shells add up to the bed's solid volume", "[physics]") {
+  Scene s = small_scene(1, 0, 0.0);  // volume-less tube: the shells tile the cross-section exactly
+  s.analysis.profile_bin = 0.5e-3;
+  const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 31, 150000);
+  AnalysisOptions o;
+  o.structure = false;
+  o.wall_distance_profile_points = 0;
+  o.shell_profile = true;
+  o.window_profiles = true;
+  const AnalysisReport r = analyse(p, s, o);
+  REQUIRE(r.shell_profile.size() == 40);
+  REQUIRE(r.window_profiles.size() == 3);
+  double solid_cells = 0.0;
+  for (const CellPorosity& c : r.cells) solid_cells += c.solid_volume;
+  const double H = r.bed_z_max - r.bed_z_min, R = s.container.diameter / 2;
+  double solid_shells = 0.0;
+  for (std::size_t k = 0; k < r.shell_profile.size(); ++k) {
+    const double rho2 = R - k * 0.5e-3, rho1 = std::max(0.0, rho2 - 0.5e-3);
+    solid_shells += (1 - r.shell_profile[k].porosity) * M_PI * (rho2 * rho2 - rho1 * rho1) * H;
+  }
+  CHECK(solid_shells == Approx(solid_cells).epsilon(1e-9));
+  CHECK(r.shell_profile.front().porosity > r.shell_profile[4].porosity);  // the wall's void layer
+  std::ostringstream w;
+  write_window_profiles_csv(w, r);
+  CHECK(w.str().rfind("distance_m,window_1,window_2,window_3\n", 0) == 0);
+}
