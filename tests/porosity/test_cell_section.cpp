@@ -45,3 +45,25 @@ TEST_CASE("a sphere straddling plates and a tube splits exactly over the cells",
     CHECK(sum == Approx(4.0 / 3.0 * M_PI * r * r * r).epsilon(1e-10));
   }
 }
+
+TEST_CASE("exact integrator converges: z-slices of a cut sphere add up to 1e-12", "[unit]") {
+  // Plates 1 mm thick starting 10 mm off the axis (the nine-piece cross-section), a tube at 20 mm.
+  const Scene s = porosity_fixtures::scene_with(0.12, 2, 1e-3, 8, 1e-3, 0.01);
+  const double r = 1.5e-3;
+  const Vec3 c(0.0102 * std::cos(0.05), 0.0102 * std::sin(0.05), 0.02);  // at a plate's inner edge
+  int touched = 0;
+  for (const RegionCell& cell : region_cells(s)) {
+    const CrossSection section = cell_section(cell);
+    const double whole = sphere_volume_in(Region{0, 1, section}, c, r);
+    if (whole > 0) ++touched;
+    double sum = 0.0;
+    const int n = 37;
+    for (int k = 0; k < n; ++k) {
+      const double z0 = c.z() - r + 2 * r * k / n, z1 = c.z() - r + 2 * r * (k + 1) / n;
+      sum += sphere_volume_in(Region{k == 0 ? 0.0 : z0, k == n - 1 ? 1.0 : z1, section}, c, r);
+    }
+    INFO(cell.name);
+    CHECK(sum == Approx(whole).margin(1e-12 * r * r * r));
+  }
+  CHECK(touched >= 2);  // the sectors on both sides of the plate
+}
