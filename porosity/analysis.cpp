@@ -226,20 +226,24 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
   // Exact solid volume: windows use the whole disk (closed form for almost every sphere) minus what
   // lies in excluded cells; cells use their own cross-sections over the bed span.
   const porosity::CrossSection disk = porosity::annulus_section(0.0, R);
-  std::vector<double> window_solid(static_cast<std::size_t>(nw), 0.0), cell_solid(cells.size(), 0.0);
+  // Fixed chunks of spheres, each summed on its own and the chunks added in order: the same bits for
+  // any thread count and schedule.
   const int nk = static_cast<int>(kept.size());
-#pragma omp parallel
-  {
-    std::vector<double> ws(static_cast<std::size_t>(nw), 0.0), cs(cells.size(), 0.0);
-#pragma omp for schedule(dynamic, 256)
-    for (int a = 0; a < nk; ++a) {
+  const int chunk = 512, n_chunks = (nk + chunk - 1) / chunk;
+  const std::size_t stride = static_cast<std::size_t>(nw) + cells.size();
+  std::vector<double> partial(static_cast<std::size_t>(n_chunks) * stride, 0.0);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int ch = 0; ch < n_chunks; ++ch) {
+    double* ws = &partial[static_cast<std::size_t>(ch) * stride];
+    double* cs = ws + nw;
+    for (int a = ch * chunk; a < std::min(nk, (ch + 1) * chunk); ++a) {
       const std::int32_t i = kept[static_cast<std::size_t>(a)];
       const Vec3 x = packing.centres.col(i);
       const double r = packing.radii[i];
       for (int w = 0; w < nw; ++w) {
         const PorosityWindow& win = rep.windows[static_cast<std::size_t>(w)];
         if (x.z() + r <= win.z_min || x.z() - r >= win.z_max) continue;
-        ws[static_cast<std::size_t>(w)] += porosity::sphere_volume_in(Region{win.z_min, win.z_max, disk}, x, r);
+        ws[w] += porosity::sphere_volume_in(Region{win.z_min, win.z_max, disk}, x, r);
       }
       const double c = std::hypot(x.x(), x.y()), phi = std::atan2(x.y(), x.x());
       const bool in_bed = x.z() + r > rep.bed_z_min && x.z() - r < rep.bed_z_max;
@@ -250,15 +254,16 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
         for (int w = 0; w < nw; ++w) {
           const PorosityWindow& win = rep.windows[static_cast<std::size_t>(w)];
           if (x.z() + r <= win.z_min || x.z() - r >= win.z_max) continue;
-          ws[static_cast<std::size_t>(w)] -= porosity::sphere_volume_in(Region{win.z_min, win.z_max, sections[k]}, x, r);
+          ws[w] -= porosity::sphere_volume_in(Region{win.z_min, win.z_max, sections[k]}, x, r);
         }
       }
     }
-#pragma omp critical
-    {
-      for (int w = 0; w < nw; ++w) window_solid[static_cast<std::size_t>(w)] += ws[static_cast<std::size_t>(w)];
-      for (std::size_t k = 0; k < cells.size(); ++k) cell_solid[k] += cs[k];
-    }
+  }
+  std::vector<double> window_solid(static_cast<std::size_t>(nw), 0.0), cell_solid(cells.size(), 0.0);
+  for (int ch = 0; ch < n_chunks; ++ch) {
+    const double* ws = &partial[static_cast<std::size_t>(ch) * stride];
+    for (int w = 0; w < nw; ++w) window_solid[static_cast<std::size_t>(w)] += ws[w];
+    for (std::size_t k = 0; k < cells.size(); ++k) cell_solid[k] += ws[static_cast<std::size_t>(nw) + k];
   }
   if (options.subtract_overlaps)
     for (const Overlap& o : overlaps) {

@@ -164,7 +164,7 @@ TEST_CASE("levelling: spheres above the lowest column top are excluded", "[unit]
   const AnalysisReport tower = analyse(p, s, o);
   CHECK(tower.level == base.level);
   CHECK(tower.spheres_below_level == base.spheres_below_level);
-  CHECK(tower.bulk_mean == base.bulk_mean);
+  CHECK(tower.bulk_mean == Approx(base.bulk_mean).epsilon(1e-12));  // the mean diameter moves by an ulp
 }
 
 TEST_CASE("a bed too short for the windows is an input error on analysis.window_height", "[unit]") {
