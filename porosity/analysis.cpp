@@ -433,10 +433,10 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
       if (!refs.empty()) st.local_packing_fraction_mean /= static_cast<double>(refs.size());
       if (interior > 0) st.local_packing_fraction_interior_mean /= static_cast<double>(interior);
       st.pore_diameter_bin = d / 40;
-      st.pore_diameter_histogram.assign(40, 0);
+      st.pore_diameter_histogram.assign(80, 0);  // up to 2 d; the last bin holds everything larger
       for (double pd : lg.pore_diameters) {
         st.pore_diameter_mean += pd;
-        const std::size_t b = std::min<std::size_t>(39, static_cast<std::size_t>(pd / st.pore_diameter_bin));
+        const std::size_t b = std::min<std::size_t>(79, static_cast<std::size_t>(pd / st.pore_diameter_bin));
         ++st.pore_diameter_histogram[b];
       }
       if (!lg.pore_diameters.empty()) st.pore_diameter_mean /= static_cast<double>(lg.pore_diameters.size());
@@ -557,7 +557,9 @@ nlohmann::json to_json(const AnalysisReport& r) {
   out["permeability"] = {{"model", "Kozeny-Carman with Mehta-Hawley wall factor per cell (D' = cell gap), Sauter diameter"},
                          {"bed", r.permeability}, {"reference_porosity", r.reference_porosity},
                          {"reference_source", r.reference_source}, {"reference", r.reference_permeability},
-                         {"flow_gain", r.flow_gain}, {"flow_gain_correlation", r.flow_gain_correlation}};
+                         {"flow_gain_correlation", r.flow_gain_correlation}};
+  // Measured cell porosities against a correlation's reference mix two sources: name it so.
+  out["permeability"][r.reference_source == "given" ? "flow_gain" : "flow_gain_vs_de_klerk_reference"] = r.flow_gain;
   return out;
 }
 

@@ -92,7 +92,7 @@ struct StructureSummary {
   double local_packing_fraction_bin = 0.02;
   std::vector<std::int64_t> local_packing_fraction_histogram;  // bins [k, k+1) * bin over [0, 1]
   double pore_diameter_mean = 0.0, pore_diameter_bin = 0.0;    // [m]
-  std::vector<std::int64_t> pore_diameter_histogram;           // bins [k, k+1) * bin
+  std::vector<std::int64_t> pore_diameter_histogram;           // bins [k, k+1) * bin, last = [2d, inf)
 };
 
 struct AnalysisReport {
@@ -133,6 +133,8 @@ struct AnalysisReport {
   std::string reference_source;         // "given" or "de_klerk"
   double reference_permeability = 0.0;  // [m^2]
   double flow_gain = 0.0;               // sum k_i A_i / (k_ref A_container) - 1 at equal pressure drop
+                                        // (JSON "flow_gain" with a given reference porosity, else
+                                        // "flow_gain_vs_de_klerk_reference")
   double flow_gain_correlation = 0.0;   // the same with De Klerk porosities everywhere
 };
 
