@@ -78,22 +78,15 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   const double bed_height = solid_volume / (kBedPackingFraction * area);
   const bool rain = prm.pouring == DemParameters::Pouring::rain;
   dem::InsertionSlab slab{prm.insertion_z_min, prm.insertion_z_max};
-  if (prm.insertion_z_max == 0) {
+  const bool auto_slab = prm.insertion_z_max == 0;
+  if (auto_slab) {
     if (rain) {
       if (slab.z_min == 0) slab.z_min = std::max(1.2 * bed_height, bed_height + 10 * r_max);
       slab.z_max = slab.z_min + std::max(20 * r_max, 0.3 * bed_height);
     } else {
-      slab.z_max = slab.z_min + solid_volume / (kCloudPackingFraction * area);
+      slab.z_max = slab.z_min + std::max(4 * r_max, solid_volume / (kCloudPackingFraction * area));
     }
-    st.warnings.push_back("assumed: insertion slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
-                          " m (expected bed height " + fmt(bed_height) + " m at packing fraction " +
-                          fmt(kBedPackingFraction) + ")");
   }
-  st.insertion_z_min = slab.z_min;
-  st.insertion_z_max = slab.z_max;
-  if (slab.z_max > walls.height)
-    st.warnings.push_back("insertion slab reaches z = " + fmt(slab.z_max) + " m, above the container height " +
-                          fmt(walls.height) + " m (the outer wall is continued upwards)");
 
   // Stepper.
   dem::StepperSettings settings;
@@ -126,11 +119,29 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   std::int64_t batches = 0;
   if (!rain) {
     insert(radii.size());
+    // An automatic cloud slab grows upwards until the pool fits (walls take room the estimate ignores).
+    const double growth = std::max(4 * r_max, 0.25 * (slab.z_max - slab.z_min));
+    dem::InsertionSlab full = slab;
+    for (int grow = 0; auto_slab && grow < 40 && next < radii.size(); ++grow) {
+      slab = {full.z_max, full.z_max + growth};
+      full.z_max = slab.z_max;
+      insert(radii.size() - next);
+    }
+    slab = full;
     if (next < radii.size())
       st.warnings.push_back("cloud insertion placed " + std::to_string(next) + " of " + std::to_string(radii.size()) +
                             " spheres in the slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
                             " m (too small for the pool); the rest were not inserted");
   }
+  if (auto_slab)
+    st.warnings.push_back("assumed: insertion slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
+                          " m (expected bed height " + fmt(bed_height) + " m at packing fraction " +
+                          fmt(kBedPackingFraction) + (rain ? ")" : "; cloud at packing fraction <= 0.25)"));
+  st.insertion_z_min = slab.z_min;
+  st.insertion_z_max = slab.z_max;
+  if (slab.z_max > walls.height)
+    st.warnings.push_back("insertion slab reaches z = " + fmt(slab.z_max) + " m, above the container height " +
+                          fmt(walls.height) + " m (the outer wall is continued upwards)");
   bool insertion_done = !rain;
 
   const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / st.dt_s));

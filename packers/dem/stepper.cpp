@@ -10,24 +10,13 @@
 #include "geometry/wall.hpp"
 
 namespace packbed::dem {
-namespace {
-
-// Per-thread tallies, padded so that threads do not share a cache line.
-struct alignas(64) ThreadTally {
-  double max_overlap_rel = 0.0;
-  double max_displacement2 = 0.0;
-  std::int64_t capped = 0, limited = 0;
-  int pairs = 0, walls = 0;
-  int first_bad = -1;
-};
-
-}  // namespace
 
 template <class Model>
 Stepper<Model>::Stepper(WallSet walls, const Params& particle_particle, const Params& particle_wall,
                         const StepperSettings& settings, int capacity)
     : walls_(std::move(walls)), pp_(particle_particle), pw_(particle_wall), settings_(settings) {
   threads_ = std::max(1, settings.threads);
+  tally_.reserve(threads_);
   p_.reserve(capacity);
   reference_position_.setZero(3, capacity);
   if (threads_ > 1) {
@@ -59,8 +48,8 @@ template <class Model>
 void Stepper<Model>::rebuild() {
   const int n = p_.count;
   CompressedRows pairs, wall_rows;
-  build_pair_list(p_.position, p_.radius, n, settings_.skin, threads_, pairs);
-  build_wall_list(walls_, p_.position, p_.radius, n, settings_.skin, threads_, wall_rows);
+  build_pair_list(p_.position, p_.radius, n, settings_.skin, team_size(), pairs);
+  build_wall_list(walls_, p_.position, p_.radius, n, settings_.skin, team_size(), wall_rows);
   std::vector<History> pair_history, wall_history;
   carry_history(pairs_, pair_history_, pairs, pair_history);
   carry_history(wall_rows_, wall_history_, wall_rows, wall_history);
@@ -82,8 +71,9 @@ void Stepper<Model>::compute_forces() {
 template <class Model>
 void Stepper<Model>::evaluate_forces(double history_dt) {
   if (needs_rebuild_) rebuild();
-  const int n = p_.count, nt = threads_;
-  std::vector<ThreadTally> tally(nt);
+  const int n = p_.count, nt = team_size();
+  std::vector<ThreadTally>& tally = tally_;
+  tally.assign(nt, ThreadTally{});
   const double cap = settings_.overlap_cap;
   const Vec3 g = settings_.gravity;
   // Local copies: the compiler may then hoist the laws' constant factors out of the loop (no aliasing
@@ -210,9 +200,10 @@ void Stepper<Model>::evaluate_forces(double history_dt) {
 
 template <class Model>
 void Stepper<Model>::kick_drift() {
-  const int n = p_.count, nt = threads_;
+  const int n = p_.count, nt = team_size();
   const double dt = settings_.dt, half = 0.5 * dt;
-  std::vector<ThreadTally> tally(nt);
+  std::vector<ThreadTally>& tally = tally_;
+  tally.assign(nt, ThreadTally{});
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     double worst = 0.0;
@@ -232,10 +223,11 @@ void Stepper<Model>::kick_drift() {
 
 template <class Model>
 void Stepper<Model>::kick() {
-  const int n = p_.count, nt = threads_;
+  const int n = p_.count, nt = team_size();
   const double half = 0.5 * settings_.dt, vmax = settings_.speed_limit;
   const bool limit_speed = std::isfinite(vmax);
-  std::vector<ThreadTally> tally(nt);
+  std::vector<ThreadTally>& tally = tally_;
+  tally.assign(nt, ThreadTally{});
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     ThreadTally s;

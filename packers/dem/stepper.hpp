@@ -30,6 +30,10 @@ struct StepperSettings {
   // Speeds above this are clamped (and counted), the second guard against blow-ups. inf = off.
   double speed_limit = std::numeric_limits<double>::infinity();
   int threads = 1;
+  // Below this many spheres per thread the OpenMP fork/join costs more than it saves (and on a busy
+  // machine far more); fewer threads are then used. The choice depends only on the sphere count, so
+  // runs stay reproducible for a given thread count.
+  int min_particles_per_thread = 600;
 };
 
 template <class Model>
@@ -93,7 +97,20 @@ class Stepper {
   CompressedRows pairs_, wall_rows_;
   std::vector<History> pair_history_, wall_history_;
   std::vector<Eigen::Matrix3Xd> thread_force_, thread_torque_;
-  int threads_ = 1;
+  int threads_ = 1;                   // requested
+  // Per-thread tallies, padded so that threads do not share a cache line; reused every step.
+  struct alignas(64) ThreadTally {
+    double max_overlap_rel = 0.0;
+    double max_displacement2 = 0.0;
+    std::int64_t capped = 0, limited = 0;
+    int pairs = 0, walls = 0;
+    int first_bad = -1;
+  };
+  std::vector<ThreadTally> tally_;
+  int team_size() const {
+    const int by_count = 1 + p_.count / std::max(1, settings_.min_particles_per_thread);
+    return std::max(1, std::min(threads_, by_count));
+  }
   bool needs_rebuild_ = true;
   bool forces_valid_ = false;
   double max_displacement2_ = 0.0;

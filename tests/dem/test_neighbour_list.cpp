@@ -47,21 +47,24 @@ TEST_CASE("History carried by pair key: new rows, kept pairs, vanished pairs", "
 }
 
 namespace {
-Eigen::Matrix3Xd pile(double skin, std::int64_t* rebuilds) {
+Eigen::Matrix3Xd pile(double skin, std::int64_t* rebuilds, int threads = 1, int steps = 30000) {
   WallSet walls;
   walls.radius = 5e-3;
   walls.height = 0.05;
   walls.walls = {Floor{}, OuterWall{walls.radius}};
   const double r0 = 1e-3;
   const auto pp = params(0.4, 0.6);
-  Stepper<HertzHistory> s(walls, pp, pp, settings(0.1 * rayleigh_time(r0, glass()), Vec3(0, 0, -9.81), skin), 40);
+  StepperSettings set = settings(0.1 * rayleigh_time(r0, glass()), Vec3(0, 0, -9.81), skin);
+  set.threads = threads;
+  set.min_particles_per_thread = 1;  // exercise the threaded path even on 40 spheres
+  Stepper<HertzHistory> s(walls, pp, pp, set, 40);
   Rng rng(9);
   for (int i = 0; i < 40; ++i) {
     double x, y;
     rng.in_disk(3.5e-3, x, y);
     s.add(Vec3(x, y, 1.2e-3 + 2.1e-3 * i), Vec3::Zero(), r0 * rng.uniform(0.9, 1.0), 2500);
   }
-  s.run(30000);
+  s.run(steps);
   *rebuilds = s.rebuilds();
   return s.particles().position.leftCols(s.size());
 }
@@ -74,4 +77,14 @@ TEST_CASE("Trajectories do not depend on the skin: history survives every rebuil
   REQUIRE(many > 20 * few);
   // Same contacts visited in the same order: identical to round-off, not merely close.
   CHECK((a - b).cwiseAbs().maxCoeff() == 0.0);
+}
+
+TEST_CASE("Two threads: reproducible run to run, and close to one thread", "[regression]") {
+  std::int64_t rebuilds = 0;
+  // Short (thread fork/join per step is slow on a busy machine); the spheres have landed by then.
+  const Eigen::Matrix3Xd a = pile(1e-4, &rebuilds, 2, 4000), b = pile(1e-4, &rebuilds, 2, 4000);
+  CHECK((a - b).cwiseAbs().maxCoeff() == 0.0);
+  const Eigen::Matrix3Xd c = pile(1e-4, &rebuilds, 1, 4000);
+  // Different summation order only: equal to well below a micrometre this early.
+  CHECK((a - c).cwiseAbs().maxCoeff() < 1e-6);
 }

@@ -1,0 +1,147 @@
+// dem_pack end to end on small scenes: containment, overlaps, determinism, narrow gaps, reporting.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/input_error.hpp"
+#include "geometry/wall.hpp"
+#include "geometry/wall_set.hpp"
+#include "packers/dem/dem_packer.hpp"
+
+using namespace packbed;
+
+namespace {
+
+// 20 mm cylinder, one volume-less tube at r = 5 mm (15 mm high), one 1 mm thick plate from the tube
+// to the outer wall, 2 mm glass spheres. Resolved by hand.
+Scene small_scene(DemParameters::Pouring pouring, int count) {
+  Scene s;
+  s.name = "dem_small";
+  s.container.diameter = 0.020;
+  s.container.height = 0.06;
+  s.inserts.count = 1;
+  s.inserts.thickness = 0.0;
+  s.inserts.height = 0.015;
+  s.inserts.radii = {0.005};
+  s.plates.count = 1;
+  s.plates.thickness = 1e-3;
+  s.plates.inner_radius = 0.005;
+  s.plates.height = 0.015;
+  s.plates.angles = {0.3};
+  s.sizes.classes = {{2e-3, 1.0}};
+  s.amount.count = count;
+  s.particle_material = Material{"glass", 1e8, 0.23, 2500};
+  s.wall_material = s.particle_material;
+  s.dem.pouring = pouring;
+  s.dem.insertion_rate = 4000;
+  s.dem.max_time = 0.6;
+  s.seed = 42;
+  return s;
+}
+
+void check_contained(const Scene& scene, const DemResult& r) {
+  const WallSet walls = build_walls(scene);
+  const double d = 2 * r.packing.radii.minCoeff();
+  for (std::size_t i = 0; i < r.packing.size(); ++i) {
+    const Vec3 x = r.packing.centres.col(i);
+    const double rad = r.packing.radii[i];
+    INFO("sphere " << i << " at " << x.transpose());
+    REQUIRE(std::hypot(x.x(), x.y()) < walls.radius - rad + 0.01 * d);
+    REQUIRE(x.z() > rad - 0.01 * d);
+    REQUIRE(admits(walls, x, rad, 0.01 * d));  // no wall overlapped by more than 1 % of d
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Rain pour into a scene with a tube and a plate stays inside, with small overlaps", "[regression]") {
+  const Scene scene = small_scene(DemParameters::Pouring::rain, 150);
+  const std::vector<double> radii(150, 1e-3);
+  const DemResult r = dem_pack(scene, radii, 1);
+  for (const auto& w : r.stats.warnings) WARN(w);
+  CHECK(r.stats.inserted == 150);
+  CHECK(r.stats.requested == 150);
+  CHECK(r.packing.size() == 150);
+  check_contained(scene, r);
+  CHECK(r.stats.final_max_overlap_rel < 0.01);
+  CHECK(r.stats.max_overlap_rel < 0.05);
+  CHECK(r.stats.settled);
+  CHECK(r.stats.dt_s == Approx(0.15 * r.stats.rayleigh_time_s));
+  CHECK(r.stats.steps > 0);
+  CHECK(r.stats.physical_time_s == Approx(r.stats.steps * r.stats.dt_s));
+  // The bed lies below the tube top with most spheres settled near the floor.
+  CHECK(r.packing.centres.row(2).maxCoeff() < 0.015);
+}
+
+TEST_CASE("Same seed and thread count give identical packings (dem_pack)", "[regression]") {
+  const Scene scene = small_scene(DemParameters::Pouring::cloud, 80);
+  Scene short_scene = scene;
+  short_scene.dem.max_time = 0.08;
+  const std::vector<double> radii(80, 1e-3);
+  const DemResult a = dem_pack(short_scene, radii, 2), b = dem_pack(short_scene, radii, 2);
+  REQUIRE(a.packing.size() == 80);
+  CHECK((a.packing.centres - b.packing.centres).cwiseAbs().maxCoeff() == 0.0);
+  const DemResult c = dem_pack(short_scene, radii, 1), d = dem_pack(short_scene, radii, 1);
+  CHECK((c.packing.centres - d.packing.centres).cwiseAbs().maxCoeff() == 0.0);
+  // One and two threads differ only by the order of force summation: close, not necessarily equal.
+  short_scene.seed = 43;
+  const DemResult e = dem_pack(short_scene, radii, 1);
+  CHECK((e.packing.centres - c.packing.centres).cwiseAbs().maxCoeff() > 1e-4);
+}
+
+TEST_CASE("Narrow gaps between tubes (D'/d = 2.3) fill without spheres crossing walls", "[regression]") {
+  // Two volume-less tubes, D' = D/5 = 2.3 d with d = 2 mm.
+  Scene scene = small_scene(DemParameters::Pouring::rain, 160);
+  const double d = 2e-3, dprime = 2.3 * d;
+  scene.container.diameter = 5 * dprime;
+  scene.inserts.count = 2;
+  scene.inserts.radii = {0.5 * dprime, 1.5 * dprime};
+  scene.inserts.height = 0.03;
+  scene.plates = RadialPlates{};
+  scene.dem.insertion_rate = 6000;
+  const std::vector<double> radii(160, d / 2);
+  const DemResult r = dem_pack(scene, radii, 1);
+  for (const auto& w : r.stats.warnings) WARN(w);
+  CHECK(r.stats.inserted == 160);
+  check_contained(scene, r);
+  CHECK(r.stats.final_max_overlap_rel < 0.01);
+  // Every sphere lies entirely inside one annulus (or the core).
+  for (std::size_t i = 0; i < r.packing.size(); ++i) {
+    const double rho = std::hypot(r.packing.centres(0, i), r.packing.centres(1, i));
+    for (double a : scene.inserts.radii) REQUIRE(std::abs(rho - a) > d / 2 - 0.01 * d);
+  }
+}
+
+TEST_CASE("Cloud insertion that cannot place the whole pool says so", "[unit]") {
+  Scene scene = small_scene(DemParameters::Pouring::cloud, 400);
+  scene.dem.insertion_z_min = 0.02;
+  scene.dem.insertion_z_max = 0.025;  // room for a few dozen spheres only
+  scene.dem.max_time = 0.01;
+  const std::vector<double> radii(400, 1e-3);
+  const DemResult r = dem_pack(scene, radii, 1);
+  CHECK(r.stats.inserted < r.stats.requested);
+  CHECK(r.stats.inserted > 0);
+  bool said = false;
+  for (const auto& w : r.stats.warnings) said = said || w.find("placed") != std::string::npos;
+  CHECK(said);
+  CHECK_FALSE(r.stats.settled);
+}
+
+TEST_CASE("dem_pack rejects bad parameters with the key named", "[unit]") {
+  Scene scene = small_scene(DemParameters::Pouring::rain, 10);
+  const std::vector<double> radii(10, 1e-3);
+  scene.dem.insertion_rate = 0;
+  CHECK_THROWS_AS(dem_pack(scene, radii, 1), InputError);
+  scene = small_scene(DemParameters::Pouring::rain, 10);
+  CHECK_THROWS_AS(dem_pack(scene, radii, 0), InputError);
+  CHECK_THROWS_AS(dem_pack(scene, {}, 1), InputError);
+  scene.dem.dt = 0.5 * 0.5 * 2.7e-5;  // fine
+  scene.dem.max_time = 1e-4;
+  const DemResult r = dem_pack(scene, radii, 1);
+  CHECK(r.stats.dt_s == scene.dem.dt);
+  scene.dem.dt = 1e-5;  // above 0.2 t_R for 2 mm glass
+  const DemResult big = dem_pack(scene, radii, 1);
+  bool warned = false;
+  for (const auto& w : big.stats.warnings) warned = warned || w.find("Rayleigh") != std::string::npos;
+  CHECK(warned);
+}
