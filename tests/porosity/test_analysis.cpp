@@ -7,6 +7,7 @@
 
 #include "core/input_error.hpp"
 #include "porosity/analysis.hpp"
+#include "porosity/region.hpp"
 #include "porosity_fixtures.hpp"
 
 using namespace packbed;
@@ -260,4 +261,44 @@ TEST_CASE("shell profile: exact shells add up to the bed's solid volume", "[phys
   std::ostringstream w;
   write_window_profiles_csv(w, r);
   CHECK(w.str().rfind("distance_m,window_1,window_2,window_3\n", 0) == 0);
+}
+
+TEST_CASE("overlap volume: brute force over pairs, and its subtraction from the windows", "[unit]") {
+  Scene s = small_scene(0, 0, 0.0);
+  Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 37, 150000);
+  // Make overlaps: copy every 10th sphere shifted by 0.4 r in a fixed direction.
+  const Eigen::Index n0 = static_cast<Eigen::Index>(p.size());
+  std::vector<Eigen::Index> src;
+  for (Eigen::Index i = 0; i < n0; i += 10)
+    if (p.centres(2, i) < 0.035) src.push_back(i);
+  p.centres.conservativeResize(3, n0 + static_cast<Eigen::Index>(src.size()));
+  p.radii.conservativeResize(n0 + static_cast<Eigen::Index>(src.size()));
+  for (std::size_t k = 0; k < src.size(); ++k) {
+    p.centres.col(n0 + static_cast<Eigen::Index>(k)) = p.centres.col(src[k]) + Vec3(0.6e-3, 0, 0);
+    p.radii[n0 + static_cast<Eigen::Index>(k)] = 1.5e-3;
+  }
+  AnalysisOptions o;
+  o.structure = false;
+  o.wall_distance_profile_points = 0;
+  const AnalysisReport plain = analyse(p, s, o);
+  double brute = 0.0;
+  std::vector<double> in_window(plain.windows.size(), 0.0);
+  for (Eigen::Index i = 0; i < p.radii.size(); ++i)
+    for (Eigen::Index j = i + 1; j < p.radii.size(); ++j) {
+      if (p.centres(2, i) > plain.level || p.centres(2, j) > plain.level) continue;
+      const double dist = (p.centres.col(i) - p.centres.col(j)).norm();
+      const double v = porosity::overlap_volume(p.radii[i], p.radii[j], dist);
+      if (v <= 0) continue;
+      brute += v;
+      const double zc = p.centres(2, i) + (p.centres(2, j) - p.centres(2, i)) * (p.radii[i] - 0.5 * (p.radii[i] + p.radii[j] - dist)) / dist;
+      for (std::size_t w = 0; w < plain.windows.size(); ++w)
+        if (zc >= plain.windows[w].z_min && zc < plain.windows[w].z_max) in_window[w] += v;
+    }
+  REQUIRE(brute > 0);
+  CHECK(plain.overlap_volume_total == Approx(brute).epsilon(1e-12));
+  o.subtract_overlaps = true;
+  const AnalysisReport sub = analyse(p, s, o);
+  CHECK(sub.overlaps_subtracted);
+  for (std::size_t w = 0; w < plain.windows.size(); ++w)
+    CHECK(plain.windows[w].solid_volume - sub.windows[w].solid_volume == Approx(in_window[w]).margin(1e-18));
 }
