@@ -1,6 +1,7 @@
 #include "app/scene_options.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/input_error.hpp"
 #include "core/material_library.hpp"
