@@ -98,6 +98,15 @@ std::vector<ProfilePoint> surface_profile(const Packing& packing, const std::vec
     if (rho <= 1e-9 * R) break;
     points.push_back({s, rho, 1.0});
   }
+  // Every tube face is sampled too, wherever it falls between grid points: the profile is 1 there.
+  const double ht = scene.inserts.count > 0 ? scene.inserts.thickness / 2 : 0.0;
+  for (double t : scene.inserts.radii)
+    for (double face : {t - ht, t + ht})
+      if (face > 0 && face < R) points.push_back({R - face, face, 1.0});
+  std::sort(points.begin(), points.end(), [](const ProfilePoint& a, const ProfilePoint& b) { return a.distance < b.distance; });
+  points.erase(std::unique(points.begin(), points.end(),
+                           [&](const ProfilePoint& a, const ProfilePoint& b) { return std::fabs(a.distance - b.distance) < 1e-12 * R; }),
+               points.end());
   const int n = static_cast<int>(points.size());
 #pragma omp parallel for schedule(dynamic, 8)
   for (int k = 0; k < n; ++k) {

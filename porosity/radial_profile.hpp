@@ -22,8 +22,8 @@ struct ProfilePoint {
 // their material) and plates (their solid {u >= inner, |v| <= h} on the circle).
 double wall_fraction_on_circle(const Scene& scene, double rho);
 
-// Sample points at distance k * spacing from the outer wall face (k = 0, 1, ...) while rho > 0;
-// radii inside thick tube material are skipped. Only the spheres in `ids` (all when empty) count.
+// Sample points at distance k * spacing from the outer wall face (k = 0, 1, ...) while rho > 0, plus
+// one at every tube face; radii inside thick tube material are skipped. Only the spheres in `ids` (all when empty) count.
 std::vector<ProfilePoint> surface_profile(const Packing& packing, const std::vector<std::int32_t>& ids,
                                           const Scene& scene, double z_min, double z_max, double spacing);
 

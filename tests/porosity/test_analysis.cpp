@@ -81,24 +81,15 @@ TEST_CASE("surface profile is 1 at walls and integrates back to the bed's porosi
   REQUIRE(r.profile.size() > 100);
   CHECK(r.profile.front().distance == 0.0);
   CHECK(r.profile.front().porosity == 1.0);
-  // At the volume-less tube.
+  // At the volume-less tube (sampled exactly at its radius).
   const double tube = s.inserts.radii[0];
-  bool seen = false;
+  int at_tube = 0;
   for (const porosity::ProfilePoint& q : r.profile)
     if (std::fabs(q.radius - tube) < 1e-12) {
-      seen = true;
-      CHECK(q.porosity == Approx(1.0).margin(1e-12));
+      ++at_tube;
+      CHECK(q.porosity == 1.0);
     }
-  // Tube radius 20/3 mm is not on the sampling grid in general: check via the nearest point instead.
-  if (!seen) {
-    double best = 1e9, value = 0;
-    for (const porosity::ProfilePoint& q : r.profile)
-      if (std::fabs(q.radius - tube) < best) {
-        best = std::fabs(q.radius - tube);
-        value = q.porosity;
-      }
-    CHECK(value > 0.97);
-  }
+  CHECK(at_tube == 1);
   // Area-weighted trapezoid of the solid fraction over the cross-section = solid of the bed span.
   double solid_area = 0.0;
   for (std::size_t k = 0; k + 1 < r.profile.size(); ++k) {
@@ -137,6 +128,16 @@ TEST_CASE("cells no sphere fits into are flagged and left out of the bulk", "[un
     }
   }
   CHECK(inaccessible == 16);  // the innermost annulus' wedges (D'/2 = 8.6 mm at 22.5 degrees)
+  // The profile is exactly 1 on both faces of each 1 mm tube.
+  int faces = 0;
+  for (const porosity::ProfilePoint& q : r.profile)
+    for (double t : s.inserts.radii)
+      for (double face : {t - 0.5e-3, t + 0.5e-3})
+        if (std::fabs(q.radius - face) < 1e-12) {
+          ++faces;
+          CHECK(q.porosity == 1.0);
+        }
+  CHECK(faces == 4);
   CHECK(r.excluded_cells.size() == 16);
   CHECK(r.windows[0].free_volume == Approx(accessible_area * 0.01).epsilon(1e-12));
   s.analysis.exclude_inaccessible = false;
