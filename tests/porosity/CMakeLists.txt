@@ -1,1 +1,1 @@
-packbed_add_test_suite(tests_porosity packbed::porosity)
+packbed_add_test_suite(tests_porosity packbed::porosity OpenMP::OpenMP_CXX)
