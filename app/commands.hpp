@@ -10,6 +10,9 @@ namespace packbed {
 // `packbed check [scene options] [--json] [--out DIR]`: the resolved scene as TOML (or JSON) on stdout.
 void add_check_command(CLI::App& app);
 void add_analyse_command(CLI::App& app);
+void add_compare_command(CLI::App& app);  // app/command_compare.cpp
+void add_sweep_command(CLI::App& app);    // app/command_sweep.cpp
+void add_calibrate_command(CLI::App& app);  // app/command_calibrate.cpp
 
 // The root run `packbed --method dem|drop ...`: pack, analyse, print a summary, write `out` if given.
 // Implemented in app/command_pack.cpp.

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "write particles, report and profiles into this directory");
   add_check_command(app);
   add_analyse_command(app);
+  add_compare_command(app);
+  add_sweep_command(app);
+  add_calibrate_command(app);
   app.require_subcommand(0, 1);
 
   try {

@@ -1,0 +1,152 @@
+// `packbed compare`: the same scene and seed through several methods, one table of porosity, error
+// and speed against the reference method. Parse -> load scene -> run each -> write; no physics here.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <unistd.h>
+
+#include "app/commands.hpp"
+#include "app/compare_table.hpp"
+#include "app/overlay_plot.hpp"
+#include "app/pack_run.hpp"
+#include "app/progress_bar.hpp"
+#include "core/input_error.hpp"
+#include "core/output_dir.hpp"
+
+namespace packbed {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) items.push_back(item);
+  if (!text.empty() && text.back() == ',') items.push_back("");
+  return items;
+}
+
+std::vector<std::string> parse_methods(const std::string& text) {
+  const std::vector<std::string> items = split_list(text);
+  if (items.empty()) throw InputError("--methods", "give at least one method (drop, dem, liggghts)");
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const std::string& m = items[k];
+    if (m != "drop" && m != "dem" && m != "liggghts")
+      throw InputError("--methods", "unknown method '" + m + "' (valid: drop, dem, liggghts)");
+    for (std::size_t j = 0; j < k; ++j)
+      if (items[j] == m) throw InputError("--methods", "method '" + m + "' given twice");
+  }
+  return items;
+}
+
+bool on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::stringstream dirs(path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':'))
+    if (!dir.empty() && ::access((fs::path(dir) / program).c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+// Why liggghts cannot run in this build; compare has no LIGGGHTS driver until the DEM layer exports
+// a deck (packers/dem/liggghts_deck.hpp).
+std::string liggghts_note() {
+#if __has_include("packers/dem/liggghts_deck.hpp")
+  const std::string exporter = "a LIGGGHTS deck exporter exists but compare does not drive it yet";
+#else
+  const std::string exporter = "this build has no LIGGGHTS deck exporter (packers/dem/liggghts_deck.hpp)";
+#endif
+  return "skipped: " + exporter + (on_path("liggghts") ? "; the liggghts program is on PATH" :
+                                                         "; the liggghts program is not on PATH");
+}
+
+std::string profiles_svg(const std::vector<PackRun>& runs) {
+  std::vector<PlotSeries> series;
+  for (const PackRun& run : runs) {
+    PlotSeries s;
+    s.label = run.method;
+    for (const porosity::ProfilePoint& p : run.analysis.profile) {
+      s.x.push_back(p.distance);
+      s.y.push_back(p.porosity);
+    }
+    series.push_back(std::move(s));
+  }
+  return overlay_plot_svg(series, {"Radial porosity profiles", "distance from outer wall [mm]", "porosity", 1e3,
+                                   0.0, 1.0});
+}
+
+// Removes the method directories this command created when the whole output cannot be completed.
+struct CreatedDirs {
+  std::vector<fs::path> dirs;
+  bool keep = false;
+  ~CreatedDirs() {
+    if (keep) return;
+    std::error_code ec;
+    for (const fs::path& d : dirs) fs::remove_all(d, ec);
+  }
+};
+
+}  // namespace
+
+void add_compare_command(CLI::App& app) {
+  struct Options {
+    SceneOptions scene;
+    std::string methods = "drop,dem", out;
+    int threads = 0;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* compare = app.add_subcommand(
+      "compare", "pack the same scene and seed with several methods; porosity, error and speed-up against dem");
+  add_scene_options(*compare, options->scene);
+  compare->add_option("--methods", options->methods, "comma-separated: drop, dem, liggghts (default drop,dem)");
+  compare->add_option("--threads", options->threads, "threads per run (0 = all cores)")->check(CLI::NonNegativeNumber);
+  compare->add_option("--out", options->out, "write compare.md, compare.csv, profiles.svg and <method>/ here")
+      ->required();
+  compare->callback([options] {
+    const std::vector<std::string> methods = parse_methods(options->methods);
+    const Scene scene = load_scene(options->scene);
+    for (const std::string& a : scene.assumptions) std::cerr << "packbed: assumed: " << a << "\n";
+    for (const std::string& w : scene.warnings) std::cerr << "packbed: warning: " << w << "\n";
+
+    std::vector<PackRun> runs;
+    std::vector<CompareEntry> entries;
+    for (const std::string& method : methods) {
+      if (method == "liggghts") {
+        const std::string note = liggghts_note();
+        std::cerr << "packbed: compare: liggghts " << note << "\n";
+        entries.push_back(skipped_entry(method, note));
+        continue;
+      }
+      std::cerr << "packbed: compare: packing with " << method << "\n";
+      runs.push_back(pack_and_analyse(scene, method, options->threads, make_progress_bar(method)));
+      entries.push_back(compare_entry(runs.back()));
+    }
+    const CompareTable table = make_compare_table(entries);
+    std::cout << "scene " << scene.name << ", seed " << scene.seed << "\n";
+    write_compare_text(std::cout, table);
+
+    // Everything or nothing: the method directories first, then the summary files; a failure on the
+    // way removes the method directories this run created.
+    CreatedDirs created;
+    if (!fs::exists(options->out)) created.dirs.push_back(options->out);
+    for (const PackRun& run : runs) {
+      const fs::path dir = fs::path(options->out) / run.method;
+      if (!fs::exists(dir)) created.dirs.push_back(dir);
+      write_run(dir.string(), run);
+    }
+    OutputDir out(options->out);
+    write_compare_csv(out.file("compare.csv"), table);
+    std::ostream& md = out.file("compare.md");
+    md << "# packbed compare: scene " << scene.name << ", seed " << scene.seed << "\n\n";
+    write_compare_markdown(md, table);
+    out.file("profiles.svg") << profiles_svg(runs);
+    out.commit();
+    created.keep = true;
+  });
+}
+
+}  // namespace packbed
