@@ -1,0 +1,129 @@
+// `packbed calibrate`: the paper's calibration — DEM pours of one scene, varying one parameter until
+// the bulk porosity hits a target. Parse -> load scene -> root search (app/calibration.hpp) -> print.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "app/calibration.hpp"
+#include "app/commands.hpp"
+#include "app/pack_run.hpp"
+#include "app/progress_bar.hpp"
+#include "core/input_error.hpp"
+#include "core/output_dir.hpp"
+#include "core/scene_echo.hpp"
+
+namespace packbed {
+namespace {
+
+struct CalibrateOptions {
+  SceneOptions scene;
+  double target = 0.0, tolerance = 0.002;
+  std::string param, bracket = "0.05,0.6", out;
+  int max_runs = 8, threads = 0;
+};
+
+std::pair<double, double> parse_bracket(const std::string& text) {
+  const std::size_t comma = text.find(',');
+  double lo = 0, hi = 0;
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("no comma");
+    std::size_t used = 0;
+    lo = std::stod(text.substr(0, comma), &used);
+    if (used != comma) throw std::invalid_argument("trailing text");
+    const std::string rest = text.substr(comma + 1);
+    hi = std::stod(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("trailing text");
+  } catch (const std::exception&) {
+    throw InputError("--bracket", "'" + text + "' is not lo,hi (e.g. 0.05,0.6)");
+  }
+  if (!(lo >= 0) || !(hi > lo)) throw InputError("--bracket", "needs 0 <= lo < hi (got '" + text + "')");
+  return {lo, hi};
+}
+
+void run_calibrate(const CalibrateOptions& o) {
+  if (o.param != "friction")
+    throw InputError("--param", "unknown parameter '" + o.param + "' (valid: friction, the particle-particle friction)");
+  if (!(o.target > 0 && o.target < 1)) throw InputError("--target-porosity", "must lie in (0, 1)");
+  if (!(o.tolerance > 0)) throw InputError("--tolerance", "must be positive");
+  if (o.max_runs < 2) throw InputError("--max-runs", "must be at least 2 (the two bracket ends)");
+  const auto [lo, hi] = parse_bracket(o.bracket);
+  const Scene base = load_scene(o.scene);
+  for (const std::string& w : base.warnings) std::cerr << "packbed: warning: " << w << "\n";
+
+  CalibrationSearch search;
+  search.target = o.target;
+  search.lo = lo;
+  search.hi = hi;
+  search.tolerance = o.tolerance;
+  search.max_evaluations = o.max_runs;
+  search.parameter_name = "particle-particle friction";
+  std::printf("calibrating particle-particle friction of scene %s (seed %llu) to porosity %.4f ± %.4f by DEM\n",
+              base.name.c_str(), static_cast<unsigned long long>(base.seed), o.target, o.tolerance);
+  std::printf("%4s  %10s  %10s  %10s  %8s\n", "run", "friction", "porosity", "std", "pack [s]");
+  std::fflush(stdout);
+  int run_number = 0;
+  std::vector<double> stds, times;
+  auto response = [&](double friction) {
+    Scene scene = base;
+    scene.particle_particle.friction = friction;
+    char label[64];
+    std::snprintf(label, sizeof label, "dem mu=%.4g", friction);
+    const PackRun run = pack_and_analyse(scene, "dem", o.threads, make_progress_bar(label));
+    stds.push_back(run.analysis.bulk_std);
+    times.push_back(run.pack_s);
+    return run.analysis.bulk_mean;
+  };
+  auto on_step = [&](const CalibrationStep& s) {
+    ++run_number;
+    std::printf("%4d  %10.5f  %10.5f  %10.5f  %8.2f\n", run_number, s.value, s.response, stds.back(), times.back());
+    std::fflush(stdout);
+  };
+  const CalibrationResult result = calibrate(response, search, on_step);
+  if (result.converged)
+    std::printf("calibrated friction %.5f -> porosity %.5f (target %.4f ± %.4f) after %zu runs\n", result.value,
+                result.response, o.target, o.tolerance, result.steps.size());
+  else
+    std::printf("not converged after %zu runs: closest friction %.5f -> porosity %.5f (target %.4f ± %.4f)\n",
+                result.steps.size(), result.value, result.response, o.target, o.tolerance);
+  if (!o.out.empty()) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (std::size_t k = 0; k < result.steps.size(); ++k)
+      steps.push_back({{"friction", result.steps[k].value}, {"porosity", result.steps[k].response},
+                       {"porosity_std", stds[k]}, {"pack_s", times[k]}});
+    OutputDir out(o.out);
+    out.file("calibrate.json") << nlohmann::json{{"parameter", "particle_particle.friction"},
+                                                 {"target_porosity", o.target},
+                                                 {"tolerance", o.tolerance},
+                                                 {"bracket", {lo, hi}},
+                                                 {"converged", result.converged},
+                                                 {"friction", result.value},
+                                                 {"porosity", result.response},
+                                                 {"runs", steps},
+                                                 {"scene", to_json(base)}}
+                                      .dump(2)
+                               << '\n';
+    out.commit();
+  }
+  if (!result.converged)
+    throw std::runtime_error("calibration did not reach the tolerance within --max-runs " + std::to_string(o.max_runs));
+}
+
+}  // namespace
+
+void add_calibrate_command(CLI::App& app) {
+  auto o = std::make_shared<CalibrateOptions>();
+  CLI::App* cal = app.add_subcommand(
+      "calibrate", "find the particle-particle friction at which DEM gives a target bulk porosity");
+  add_scene_options(*cal, o->scene);
+  cal->add_option("--target-porosity", o->target, "bulk porosity to reach")->required();
+  cal->add_option("--param", o->param, "parameter to vary: friction (particle-particle)")->required();
+  cal->add_option("--tolerance", o->tolerance, "accept |porosity - target| <= this (default 0.002)");
+  cal->add_option("--max-runs", o->max_runs, "DEM runs at most, bracket ends included (default 8)");
+  cal->add_option("--bracket", o->bracket, "friction range lo,hi searched (default 0.05,0.6)");
+  cal->add_option("--threads", o->threads, "threads per DEM run (0 = all cores)")->check(CLI::NonNegativeNumber);
+  cal->add_option("--out", o->out, "also write calibrate.json (the runs and the result) here");
+  cal->callback([o] { run_calibrate(*o); });
+}
+
+}  // namespace packbed

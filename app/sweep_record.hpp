@@ -1,0 +1,46 @@
+#pragma once
+// One finished job of a sweep (one design packed by one method), as saved in DIR/designs/<key>.json
+// the moment it completes, so an interrupted sweep resumes where it stopped. The table is always built
+// from these records, freshly computed or reloaded, so both give the same figures.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace packbed {
+
+struct PackRun;
+
+struct SweepCell {
+  std::string name;
+  double porosity = 0.0;
+  bool accessible = true;
+};
+
+struct SweepRecord {
+  std::string key, preset, method;
+  bool ok = true;                     // false: the design could not be packed (error says why)
+  std::string error;
+  std::vector<std::string> warnings;  // the scene's (e.g. cells no particle fits into)
+  int inserts = 0, plates = 0;
+  std::int64_t particles = 0;
+  double D_over_d = 0.0;              // container diameter over mean particle diameter
+  // Free-area weighted mean of the accessible cells' D'/d (for concentric inserts alone every cell has
+  // the same gap, D' = D/(2n+1) - t); the correlations are evaluated at it.
+  double dprime_over_d = 0.0;
+  double porosity_mean = 0.0, porosity_std = 0.0;
+  double jeschar = 0.0, sonntag = 0.0, de_klerk = 0.0;
+  double permeability = 0.0;          // Kozeny–Carman with Mehta–Hawley, free-area mean over cells [m^2]
+  double flow_gain_de_klerk = 0.0;    // the analysis' gain against the De Klerk porosity of the bare container
+  double pack_s = 0.0, analyse_s = 0.0;
+  std::vector<SweepCell> cells;
+  nlohmann::json scene;               // resolved scene echo: a resumed sweep must match it
+};
+
+SweepRecord sweep_record(const PackRun& run, const std::string& key, const std::string& preset);
+
+nlohmann::json to_json(const SweepRecord& record);
+SweepRecord sweep_record_from_json(const nlohmann::json& j);
+
+}  // namespace packbed
