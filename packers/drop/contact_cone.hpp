@@ -15,7 +15,7 @@ struct ConeProjection {
   std::vector<int> active;   // indices into the normals, multiplier > 0, in increasing order
   std::vector<double> multipliers;  // same order as `active`
   Vec3 direction = Vec3::Zero();     // projected gravity direction; zero at rest
-  bool at_rest() const { return direction.squaredNorm() < 1e-24; }
+  bool at_rest() const { return direction.squaredNorm() == 0.0; }
 };
 
 // Projects -e_z onto {v : normals[i] . v >= 0}. Enumerates active sets of up to three contacts

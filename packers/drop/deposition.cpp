@@ -29,6 +29,23 @@ enum class Shape {
   flat,      // a face whose normal is up (the floor, a thick wall's top): supports on its own
 };
 
+// Whether a touched point with an upward normal lies inside a flat face (floor, the top of a thick
+// tube or plate) rather than on a rim or edge, where the sphere would roll off.
+bool on_flat_top(const Wall& w, const Vec3& p) {
+  const double eps = 1e-12;
+  if (std::holds_alternative<Floor>(w)) return true;
+  if (const Tube* t = std::get_if<Tube>(&w)) {
+    const double rho = std::hypot(p.x(), p.y());
+    return rho > t->r_inner + eps && rho < t->r_outer - eps;
+  }
+  if (const Plate* q = std::get_if<Plate>(&w)) {
+    const double u = p.x() * std::cos(q->angle) + p.y() * std::sin(q->angle);
+    const double v = -p.x() * std::sin(q->angle) + p.y() * std::cos(q->angle);
+    return u > q->r_inner + eps && u < q->r_outer - eps && std::abs(v) < q->half_thickness - eps;
+  }
+  return false;
+}
+
 Vec3 horizontal_unit(const Vec3& v) {
   Vec3 h(v.x(), v.y(), 0);
   const double n = h.norm();
@@ -217,7 +234,7 @@ Deposition::Contact Deposition::classify(int k, const Vec3& c, double r) const {
   const Wall& w = walls_.walls[o.id];
   const WallPoint wp = closest_point(w, c);
   ct.normal = wp.normal;
-  if (wp.normal.z() > 1 - 1e-9) {
+  if (wp.normal.z() > 1 - 1e-9 && on_flat_top(w, wp.point)) {
     ct.shape = Shape::flat;
   } else if (std::abs(wp.normal.z()) < 1e-9) {
     // A vertical constraint. Plate sides are planes; tube faces, the outer wall and a plate's
@@ -266,11 +283,11 @@ void Deposition::snap(const Obstacle& o, Vec3& c, double r) const {
 int Deposition::push_out(Vec3& c, double r) const {
   const double tol = params_.tolerance * r;
   int moved = 0;
-  for (int pass = 0; pass < 4; ++pass) {
+  for (int pass = 0; pass < 40; ++pass) {
     bool any = false;
     for (const Obstacle& o : local_) {
       const double g = gap(o, c, r);
-      if (g < -0.5 * tol) {
+      if (g < -0.05 * tol) {
         snap(o, c, r);
         any = true;
         ++moved;
@@ -327,7 +344,7 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
   std::vector<Vec3> normals;
   std::vector<double> gaps;
 
-  while (out.events < params_.max_events_per_sphere) {
+  for (;;) {
     // Touched obstacles at the current position.
     if (!covers(c, c) || gather_r_ != r) gather(c, reach, r);
     contacts.clear();
@@ -341,7 +358,22 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
       }
     }
     const ConeProjection proj = project_gravity(normals);
+    // A rest must be overlap-free; a push-out that did not converge (the approximate groove along
+    // a rim) is not accepted: the sphere is re-dropped instead, and counted.
+    auto rest_ok = [&] {
+      out.centre = c;
+      for (const double g : gaps)
+        if (g < -0.5 * tol) return false;
+      return true;
+    };
 
+    // Contacts count as touching within the tolerance; make the active ones exact before moving
+    // on their constraint manifold (a few Gauss-Seidel passes; the normals barely change).
+    if (!proj.active.empty() && !proj.at_rest()) {
+      for (int pass = 0; pass < 3; ++pass)
+        for (int a : proj.active) snap(local_[contacts[a].obstacle], c, r);
+      out.overlap_corrections += push_out(c, r);
+    }
     Stage st;
     st.c0 = c;
     bool forced = false;  // a degenerate equilibrium left in a random direction
@@ -351,6 +383,9 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
       bool flat = false;
       for (int a : proj.active) flat = flat || contacts[a].shape == Shape::flat;
       if (flat || na >= 3) {
+        // A rest must be overlap-free; a push-out that did not converge (the approximate groove
+        // along a rim) is not accepted: the sphere is re-dropped instead, and counted.
+        if (!rest_ok()) return out;
         out.rested = true;
         out.centre = c;
         out.supports = na;
@@ -359,6 +394,7 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
       }
       forced = true;
     }
+    if (out.events >= params_.max_events_per_sphere) break;  // no rest within the bound
 
     if (na == 0) {
       st.kind = Stage::Kind::fall;
@@ -370,10 +406,23 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
       st.arc.e1 = (c - a.point) / st.arc.radius;
       Vec3 e2 = v - v.dot(st.arc.e1) * st.arc.e1;
       if (forced || e2.norm() < 1e-12) {
-        // Exactly on top of a support: any downhill great circle; draw its azimuth.
-        const double phi = 2 * M_PI * rng.uniform();
-        e2 = Vec3(std::cos(phi), std::sin(phi), 0);
-        e2 -= e2.dot(st.arc.e1) * st.arc.e1;
+        // Exactly on top of a support: any downhill great circle that no other contact blocks;
+        // draw its azimuth.
+        bool free = false;
+        for (int attempt = 0; attempt < 64 && !free; ++attempt) {
+          const double phi = 2 * M_PI * rng.uniform();
+          e2 = Vec3(std::cos(phi), std::sin(phi), 0);
+          e2 -= e2.dot(st.arc.e1) * st.arc.e1;
+          free = true;
+          for (const Vec3& n : normals) free = free && n.dot(e2) >= -1e-8 * e2.norm();
+        }
+        if (!free) {  // boxed in: a rest against the other contacts
+          if (!rest_ok()) return out;
+          out.rested = true;
+          out.centre = c;
+          out.supports = static_cast<int>(contacts.size());
+          return out;
+        }
       }
       st.arc.e2 = e2.normalized();
       // Support lost at the equator of the offset sphere (contact normal horizontal).
@@ -410,16 +459,31 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
         st.arc.radius = (c - o).norm();
         st.arc.e1 = (c - o) / st.arc.radius;
         Vec3 e2 = axis.cross(st.arc.e1).normalized();
+        if (e2.dot(v) < 0) e2 = -e2;
         if (forced) {
           if (st.arc.e1.z() < 0) {  // bottom of the circle: a genuine two-support rest
+            if (!rest_ok()) return out;
             out.rested = true;
             out.centre = c;
             out.supports = 2;
             return out;
           }
-          if (rng.uniform() < 0.5) e2 = -e2;  // exactly above the line of the two supports
-        } else if (e2.dot(v) < 0) {
-          e2 = -e2;
+          // Exactly above the line of the two supports: either way down the groove that no other
+          // contact blocks.
+          if (rng.uniform() < 0.5) e2 = -e2;
+          auto blocked = [&](const Vec3& t) {
+            for (const Vec3& n : normals)
+              if (n.dot(t) < -1e-8) return true;
+            return false;
+          };
+          if (blocked(e2)) e2 = -e2;
+          if (blocked(e2)) {
+            if (!rest_ok()) return out;
+            out.rested = true;
+            out.centre = c;
+            out.supports = static_cast<int>(contacts.size());
+            return out;
+          }
         }
         st.arc.e2 = e2;
         const Vec3& e1 = st.arc.e1;
@@ -451,6 +515,7 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
           const double dz_plus = [&] { st.sigma = 1; return st.at(1e-4).z() - c.z(); }();
           const double dz_minus = [&] { st.sigma = -1; return st.at(1e-4).z() - c.z(); }();
           if (dz_plus >= 0 && dz_minus >= 0) {
+            if (!rest_ok()) return out;
             out.rested = true;
             out.centre = c;
             out.supports = 2;
@@ -567,6 +632,7 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
       std::fprintf(stderr, "ev %d kind %d na %d forced %d s_end %.3e s %.3e obst %d (%s) c %.9f %.9f %.9f\n",
                    out.events, static_cast<int>(st.kind), na, forced, st.s_end, e.s, e.obstacle,
                    e.obstacle >= 0 ? (local_[e.obstacle].is_wall ? "wall" : "sphere") : "-", c.x(), c.y(), c.z());
+      std::fprintf(stderr, "   arc o %.6f %.6f %.6f rho %.6f e1 %.4f %.4f %.4f e2 %.4f %.4f %.4f v %.4f %.4f %.4f\n", st.arc.centre.x(), st.arc.centre.y(), st.arc.centre.z(), st.arc.radius, st.arc.e1.x(), st.arc.e1.y(), st.arc.e1.z(), st.arc.e2.x(), st.arc.e2.y(), st.arc.e2.z(), v.x(), v.y(), v.z());
       std::fprintf(stderr, "   local %zu br %.3e bc %.6f %.6f %.6f\n", local_.size(), br, bc.x(), bc.y(), bc.z());
       for (const Contact& ct : contacts)
         std::fprintf(stderr, "   contact shape %d n %.6f %.6f %.6f\n", static_cast<int>(ct.shape), ct.normal.x(), ct.normal.y(), ct.normal.z());

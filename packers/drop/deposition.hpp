@@ -10,6 +10,7 @@
 #include "core/vec.hpp"
 #include "geometry/cell_grid.hpp"
 #include "geometry/wall_set.hpp"
+#include "packers/drop/drop_packer.hpp"
 #include "packers/drop/event_queue.hpp"
 
 namespace packbed::drop {
@@ -23,6 +24,10 @@ struct Placement {
   bool on_flat = false;  // rests on the floor or a flat wall top
   int overlap_corrections = 0;  // post-move push-outs (a missed event; expected 0)
 };
+
+// drop_pack with the choice of event queue: the sorted-vector reference must give the same packing.
+DropResult pack(const Scene& scene, const std::vector<double>& radii, const Progress& progress,
+                bool reference_queue);
 
 class Deposition {
  public:

@@ -64,7 +64,10 @@ class EntrySampler {
 
 }  // namespace
 
-DropResult drop_pack(const Scene& scene, const std::vector<double>& radii, const Progress& progress) {
+namespace drop {
+
+DropResult pack(const Scene& scene, const std::vector<double>& radii, const Progress& progress,
+                bool reference_queue) {
   const auto t0 = std::chrono::steady_clock::now();
   DropResult result;
   DropStats& stats = result.stats;
@@ -86,7 +89,7 @@ DropResult drop_pack(const Scene& scene, const std::vector<double>& radii, const
   if (scene.amount.fill_height) z_extent = std::min(z_extent, *scene.amount.fill_height + 8 * r_max);
   z_extent = std::max(z_extent, 8 * r_max);
 
-  drop::Deposition bed(walls, r_max, z_extent, scene.drop);
+  Deposition bed(walls, r_max, z_extent, scene.drop, reference_queue);
   EntrySampler entries(bed, R);
   Rng rng(scene.seed * 0x9E3779B97F4A7C15ULL + 0xD1B54A32D192ED03ULL);
   const auto total = static_cast<std::int64_t>(radii.size());
@@ -103,7 +106,7 @@ DropResult drop_pack(const Scene& scene, const std::vector<double>& radii, const
         throw InputError("particles", s.str());
       }
       const Vec3 start(x, y, bed.release_height(x, y, r));
-      const drop::Placement p = bed.settle(start, r, rng);
+      const Placement p = bed.settle(start, r, rng);
       stats.events += p.events;
       stats.max_events_one_sphere = std::max<std::int64_t>(stats.max_events_one_sphere, p.events);
       if (p.rested) {
@@ -131,6 +134,12 @@ DropResult drop_pack(const Scene& scene, const std::vector<double>& radii, const
   }
   stats.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+}  // namespace drop
+
+DropResult drop_pack(const Scene& scene, const std::vector<double>& radii, const Progress& progress) {
+  return drop::pack(scene, radii, progress, false);
 }
 
 }  // namespace packbed
