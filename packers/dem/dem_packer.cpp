@@ -18,10 +18,6 @@ namespace {
 using dem::HertzHistory;
 using dem::Stepper;
 
-// Packing fraction assumed when guessing the bed height for the rain slab (a loose poured bed).
-constexpr double kBedPackingFraction = 0.58;
-// Packing fraction of the cloud: random sequential addition reaches it quickly (its limit is ~0.38).
-constexpr double kCloudPackingFraction = 0.25;
 constexpr int kAttempts = 1000;
 
 std::string fmt(double v) {
@@ -72,21 +68,10 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
                           " of the Rayleigh time (above 0.2: contacts may be under-resolved)");
 
   // Insertion slab.
-  double solid_volume = 0.0;
-  for (double r : radii) solid_volume += (4.0 / 3.0) * M_PI * r * r * r;
-  const double area = M_PI * walls.radius * walls.radius;
-  const double bed_height = solid_volume / (kBedPackingFraction * area);
+  double bed_height = 0.0;
   const bool rain = prm.pouring == DemParameters::Pouring::rain;
-  dem::InsertionSlab slab{prm.insertion_z_min, prm.insertion_z_max};
   const bool auto_slab = prm.insertion_z_max == 0;
-  if (auto_slab) {
-    if (rain) {
-      if (slab.z_min == 0) slab.z_min = std::max(1.2 * bed_height, bed_height + 10 * r_max);
-      slab.z_max = slab.z_min + std::max(20 * r_max, 0.3 * bed_height);
-    } else {
-      slab.z_max = slab.z_min + std::max(4 * r_max, solid_volume / (kCloudPackingFraction * area));
-    }
-  }
+  dem::InsertionSlab slab = dem::insertion_slab(scene, radii, &bed_height);
 
   // Stepper.
   dem::StepperSettings settings;
@@ -136,7 +121,7 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   if (auto_slab)
     st.warnings.push_back("assumed: insertion slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
                           " m (expected bed height " + fmt(bed_height) + " m at packing fraction " +
-                          fmt(kBedPackingFraction) + (rain ? ")" : "; cloud at packing fraction <= 0.25)"));
+                          fmt(dem::kBedPackingFraction) + (rain ? ")" : "; cloud at packing fraction <= " + fmt(dem::kCloudPackingFraction) + ")"));
   st.insertion_z_min = slab.z_min;
   st.insertion_z_max = slab.z_max;
   if (slab.z_max > walls.height)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
+#include "core/scene.hpp"
 #include "core/vec.hpp"
 #include "geometry/wall_set.hpp"
 
@@ -16,6 +17,15 @@ namespace packbed::dem {
 struct InsertionSlab {
   double z_min = 0.0, z_max = 0.0;  // [m]
 };
+
+// The slab of a scene: the one it gives (dem.insertion_z_max > 0), else an automatic one. Rain: above
+// the bed height expected at packing fraction 0.58 (1.2 x that height, at least 10 r_max above it),
+// 0.3 x the bed height or 20 r_max deep. Cloud: from dem.insertion_z_min up, tall enough to hold the pool
+// at packing fraction 0.15 (at least 4 r_max). `bed_height` receives the expected bed height.
+InsertionSlab insertion_slab(const Scene& scene, const std::vector<double>& radii, double* bed_height = nullptr);
+inline constexpr double kBedPackingFraction = 0.58;
+// 0.15 rather than RSA's easy 0.25: LIGGGHTS' insert/pack then places the whole pool as well.
+inline constexpr double kCloudPackingFraction = 0.15;
 
 // Places radii[first], radii[first+1], ... in order until one cannot be placed in `attempts` tries
 // or `count` are placed (order kept, so the pool is consumed exactly as drawn). Existing spheres are

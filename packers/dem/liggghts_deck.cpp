@@ -1,0 +1,326 @@
+#include "packers/dem/liggghts_deck.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/vec.hpp"
+#include "packers/dem/contact_material.hpp"
+#include "packers/dem/insertion.hpp"
+
+namespace packbed {
+namespace {
+
+// LIGGGHTS wants prime seeds above 10000.
+constexpr long kSeeds[] = {15485863, 32452843, 49979687, 67867967, 86028121, 104395301};
+// DESIGN notes: plate meshes meeting in one vertex on the axis made LIGGGHTS abort silently.
+constexpr double kPlateAxisGap = 0.5e-3;
+
+struct Triangle {
+  Vec3 a, b, c;
+};
+
+class StlWriter {
+ public:
+  void quad(const Vec3& p00, const Vec3& p10, const Vec3& p11, const Vec3& p01) {
+    tris_.push_back({p00, p10, p11});
+    tris_.push_back({p00, p11, p01});
+  }
+  // A flat rectangle spanned by origin + s*e1 + t*e2, s in [0, l1], t in [0, l2], split into tiles no
+  // larger than `tile` (huge triangles are awkward for LIGGGHTS' mesh neighbour lists under MPI).
+  void rectangle(const Vec3& origin, const Vec3& e1, double l1, const Vec3& e2, double l2, double tile) {
+    const int n1 = std::max(1, static_cast<int>(std::ceil(l1 / tile)));
+    const int n2 = std::max(1, static_cast<int>(std::ceil(l2 / tile)));
+    for (int i = 0; i < n1; ++i)
+      for (int j = 0; j < n2; ++j) {
+        auto at = [&](int a, int b) { return Vec3(origin + (l1 * a / n1) * e1 + (l2 * b / n2) * e2); };
+        quad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+  }
+  void write(const std::string& path, const std::string& name) const {
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error("cannot write " + path);
+    out.precision(10);
+    out << "solid " << name << "\n";
+    for (const Triangle& t : tris_) {
+      Vec3 n = (t.b - t.a).cross(t.c - t.a);
+      if (n.norm() > 0) n.normalize();
+      out << "  facet normal " << n.x() << " " << n.y() << " " << n.z() << "\n    outer loop\n";
+      for (const Vec3* v : {&t.a, &t.b, &t.c}) out << "      vertex " << v->x() << " " << v->y() << " " << v->z() << "\n";
+      out << "    endloop\n  endfacet\n";
+    }
+    out << "endsolid " << name << "\n";
+    if (!out) throw std::runtime_error("cannot write " + path);
+  }
+  std::size_t size() const { return tris_.size(); }
+
+ private:
+  std::vector<Triangle> tris_;
+};
+
+// Segments so that a polygon inscribed in a circle of radius a deviates by < 0.5 % of d.
+int segments_for(double a, double d) {
+  const double half_angle = std::acos(std::max(-1.0, 1.0 - 0.005 * d / a));
+  return std::max(48, static_cast<int>(std::ceil(M_PI / half_angle)));
+}
+
+void cylinder_surface(StlWriter& stl, double a, double height, int segments) {
+  for (int k = 0; k < segments; ++k) {
+    const double p0 = 2 * M_PI * k / segments, p1 = 2 * M_PI * (k + 1) / segments;
+    const Vec3 b0(a * std::cos(p0), a * std::sin(p0), 0), b1(a * std::cos(p1), a * std::sin(p1), 0);
+    stl.quad(b0, b1, b1 + Vec3(0, 0, height), b0 + Vec3(0, 0, height));
+  }
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, const std::string& dir) {
+  if (radii.empty()) throw std::runtime_error("write_liggghts_deck: empty pool of radii");
+  std::filesystem::create_directories(dir);
+  const DemParameters& prm = scene.dem;
+  const double r_min = *std::min_element(radii.begin(), radii.end());
+  const double r_max = *std::max_element(radii.begin(), radii.end());
+  const double d_min = 2 * r_min;
+  const double R = scene.container.diameter / 2;
+  const double t_rayleigh = dem::rayleigh_time(r_min, scene.particle_material);
+  const double dt = prm.dt > 0 ? prm.dt : prm.rayleigh_fraction * t_rayleigh;
+  const double skin = prm.skin > 0 ? prm.skin : 0.1 * d_min;
+  const bool rain = prm.pouring == DemParameters::Pouring::rain;
+  const dem::InsertionSlab slab = dem::insertion_slab(scene, radii);
+  const double box_top = std::max(scene.container.height, slab.z_max) + 4 * r_max;
+  const double tile = std::max(10 * r_max, 0.01);
+
+  std::ostringstream deck;
+  deck << "# LIGGGHTS 3.8 deck written by packbed for scene '" << scene.name << "' (seed " << scene.seed << ").\n"
+       << "# Run: liggghts -in in.packbed   or   mpirun -np 4 liggghts -in in.packbed\n"
+       << "# Contact law: hertz + tangential history with limitForce on (no pulling normal force), the\n"
+       << "# same choice as packbed's DEM. Rayleigh time of the smallest sphere: " << num(t_rayleigh) << " s.\n"
+       << "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
+       << "communicate single vel yes\nunits si\n\n"
+       << "region domain block " << num(-R - 2 * r_max) << " " << num(R + 2 * r_max) << " " << num(-R - 2 * r_max)
+       << " " << num(R + 2 * r_max) << " " << num(-2 * r_max) << " " << num(box_top) << " units box\n"
+       << "create_box 2 domain\n"
+       << "neighbor " << num(skin) << " bin\nneigh_modify delay 0\n\n"
+       << "# Materials: atom type 1 = particles, 2 = walls.\n"
+       << "fix m1 all property/global youngsModulus peratomtype " << num(scene.particle_material.youngs_modulus) << " "
+       << num(scene.wall_material.youngs_modulus) << "\n"
+       << "fix m2 all property/global poissonsRatio peratomtype " << num(scene.particle_material.poisson_ratio) << " "
+       << num(scene.wall_material.poisson_ratio) << "\n";
+  const double e_pp = scene.particle_particle.restitution, e_pw = scene.particle_wall.restitution;
+  const double mu_pp = scene.particle_particle.friction, mu_pw = scene.particle_wall.friction;
+  deck << "fix m3 all property/global coefficientRestitution peratomtypepair 2 " << num(e_pp) << " " << num(e_pw)
+       << " " << num(e_pw) << " " << num(e_pw) << "\n"
+       << "fix m4 all property/global coefficientFriction peratomtypepair 2 " << num(mu_pp) << " " << num(mu_pw) << " "
+       << num(mu_pw) << " " << num(mu_pw) << "\n\n"
+       << "pair_style gran model hertz tangential history limitForce on\npair_coeff * *\n"
+       << "timestep " << num(dt) << "\n"
+       << "fix gravi all gravity " << num(prm.gravity) << " vector 0.0 0.0 -1.0\n\n";
+
+  // Walls.
+  // LIGGGHTS 3.8 wants the model's settings after the wall description.
+  const std::string wall_model = "wall/gran model hertz tangential history";
+  const std::string wall_settings = " limitForce on";
+  deck << "fix floor all " << wall_model << " primitive type 2 zplane 0.0" << wall_settings << "\n"
+       << "fix outer all " << wall_model << " primitive type 2 zcylinder " << num(R) << " 0.0 0.0" << wall_settings << "\n";
+  std::vector<std::string> meshes;
+  const double t_tube = scene.inserts.thickness;
+  for (std::size_t k = 0; k < scene.inserts.radii.size(); ++k) {
+    const double a = scene.inserts.radii[k];
+    const double h = scene.inserts.height > 0 ? scene.inserts.height : scene.container.height;
+    if (t_tube == 0 && h >= box_top - 4 * r_max) {
+      // Two-sided primitive: one zcylinder is a volume-less tube (checked, DESIGN notes).
+      deck << "fix tube" << k + 1 << " all " << wall_model << " primitive type 2 zcylinder " << num(a) << " 0.0 0.0" << wall_settings << "\n";
+      continue;
+    }
+    StlWriter stl;
+    if (t_tube == 0) {
+      cylinder_surface(stl, a, h, segments_for(a, d_min));
+    } else {
+      const double ri = a - t_tube / 2, ro = a + t_tube / 2;
+      const int n = segments_for(ro, d_min);
+      cylinder_surface(stl, ri, h, n);
+      cylinder_surface(stl, ro, h, n);
+      for (int s = 0; s < n; ++s) {  // top ring
+        const double p0 = 2 * M_PI * s / n, p1 = 2 * M_PI * (s + 1) / n;
+        const Vec3 e0(std::cos(p0), std::sin(p0), 0), e1(std::cos(p1), std::sin(p1), 0), up(0, 0, h);
+        stl.quad(ri * e0 + up, ro * e0 + up, ro * e1 + up, ri * e1 + up);
+      }
+    }
+    const std::string name = "tube" + std::to_string(k + 1);
+    stl.write(dir + "/" + name + ".stl", name);
+    meshes.push_back(name);
+  }
+  const double plate_start = std::max(scene.plates.inner_radius, kPlateAxisGap);
+  for (std::size_t k = 0; k < scene.plates.angles.size(); ++k) {
+    const double phi = scene.plates.angles[k];
+    const double h = scene.plates.height > 0 ? scene.plates.height : scene.container.height;
+    const Vec3 eu(std::cos(phi), std::sin(phi), 0), ev(-std::sin(phi), std::cos(phi), 0), ez(0, 0, 1);
+    const double half = scene.plates.thickness / 2, length = R - plate_start;
+    StlWriter stl;
+    if (half == 0) {
+      stl.rectangle(plate_start * eu, eu, length, ez, h, tile);
+    } else {
+      stl.rectangle(plate_start * eu - half * ev, eu, length, ez, h, tile);   // -v face
+      stl.rectangle(plate_start * eu + half * ev, eu, length, ez, h, tile);   // +v face
+      stl.rectangle(plate_start * eu - half * ev + h * ez, eu, length, ev, 2 * half, tile);  // top
+      stl.rectangle(plate_start * eu - half * ev, ev, 2 * half, ez, h, tile);  // inner end
+    }
+    const std::string name = "plate" + std::to_string(k + 1);
+    stl.write(dir + "/" + name + ".stl", name);
+    meshes.push_back(name);
+  }
+  if (!meshes.empty()) {
+    for (const std::string& m : meshes)
+      deck << "fix " << m << " all mesh/surface file " << m << ".stl type 2 curvature_tolerant yes\n";
+    deck << "fix meshwalls all " << wall_model << " mesh n_meshes " << meshes.size() << " meshes";
+    for (const std::string& m : meshes) deck << " " << m;
+    deck << wall_settings << "\n";
+  }
+  if (scene.plates.count > 0 && scene.plates.inner_radius < kPlateAxisGap)
+    deck << "# plates start " << num(kPlateAxisGap) << " m off the axis (LIGGGHTS aborts on meshes meeting on the axis)\n";
+
+  // Particle templates: LIGGGHTS' discrete distribution takes mass fractions.
+  std::vector<double> diameters, mass_fractions;
+  for (const SizeClass& c : scene.sizes.classes) {
+    diameters.push_back(c.diameter);
+    const double w = scene.sizes.basis == SizeDistribution::Basis::mass ? c.fraction
+                                                                         : c.fraction * c.diameter * c.diameter * c.diameter;
+    mass_fractions.push_back(w);
+  }
+  if (diameters.empty()) {  // no classes given: the pool itself is monodisperse
+    diameters.push_back(2 * r_max);
+    mass_fractions.push_back(1.0);
+  }
+  double total = 0;
+  for (double w : mass_fractions) total += w;
+  deck << "\n# Particles: " << radii.size() << " spheres.\n";
+  for (std::size_t k = 0; k < diameters.size(); ++k)
+    deck << "fix pts" << k + 1 << " all particletemplate/sphere " << kSeeds[k % 6] + 2 * k << " atom_type 1 density constant "
+         << num(scene.particle_material.density) << " radius constant " << num(diameters[k] / 2) << "\n";
+  deck << "fix pdd1 all particledistribution/discrete " << kSeeds[1] << " " << diameters.size();
+  for (std::size_t k = 0; k < diameters.size(); ++k) deck << " pts" << k + 1 << " " << num(mass_fractions[k] / total);
+  deck << "\n\n";
+
+  // Insertion cells: the slab between walls, each cell shrunk by the largest radius (LIGGGHTS' all_in
+  // did not keep spheres clear of `side out` cylinders or plane half-spaces).
+  const double z_lo = slab.z_min + r_max, z_hi = slab.z_max - r_max;
+  std::vector<double> faces;  // tube faces that reach into the slab, inside out
+  const double tube_h = scene.inserts.height > 0 ? scene.inserts.height : scene.container.height;
+  if (tube_h > slab.z_min)
+    for (double a : scene.inserts.radii) {
+      faces.push_back(a - t_tube / 2);
+      faces.push_back(a + t_tube / 2);
+    }
+  const double plate_h = scene.plates.height > 0 ? scene.plates.height : scene.container.height;
+  const bool plates_reach = scene.plates.count > 0 && plate_h > slab.z_min;
+  std::vector<std::string> cells;
+  int region_id = 0;
+  auto new_region = [&](const std::string& body) {
+    const std::string name = "r" + std::to_string(++region_id);
+    deck << "region " << name << " " << body << " units box\n";
+    return name;
+  };
+  const int annuli = static_cast<int>(faces.size()) / 2 + 1;
+  for (int a = 0; a < annuli; ++a) {
+    const double inner = a == 0 ? 0.0 : faces[2 * a - 1] + r_max;
+    const double outer = (a == annuli - 1 ? R : faces[2 * a]) - r_max;
+    if (outer <= inner) continue;
+    std::vector<std::string> parts;
+    parts.push_back(new_region("cylinder z 0 0 " + num(outer) + " " + num(z_lo) + " " + num(z_hi) + " side in"));
+    if (inner > 0)
+      parts.push_back(new_region("cylinder z 0 0 " + num(inner) + " " + num(z_lo) + " " + num(z_hi) + " side out"));
+    const int m = plates_reach ? static_cast<int>(scene.plates.angles.size()) : 0;
+    const double off = scene.plates.thickness / 2 + r_max;
+    auto plane = [&](const Vec3& p, const Vec3& n) {
+      return new_region("plane " + num(p.x()) + " " + num(p.y()) + " 0 " + num(n.x()) + " " + num(n.y()) + " 0");
+    };
+    auto intersect = [&](std::vector<std::string> list) {
+      if (list.size() == 1) return list[0];
+      std::string body = "intersect " + std::to_string(list.size());
+      for (const auto& s : list) body += " " + s;
+      return new_region(body);
+    };
+    if (m == 0) {
+      cells.push_back(intersect(parts));
+    } else if (m == 1) {
+      const double phi = scene.plates.angles[0];
+      const Vec3 ev(-std::sin(phi), std::cos(phi), 0);
+      for (double side : {1.0, -1.0}) {
+        auto list = parts;
+        list.push_back(plane(side * off * ev, side * ev));
+        cells.push_back(intersect(list));
+      }
+    } else {
+      for (int k = 0; k < m; ++k) {
+        const double p0 = scene.plates.angles[k], p1 = scene.plates.angles[(k + 1) % m];
+        const Vec3 ev0(-std::sin(p0), std::cos(p0), 0), ev1(-std::sin(p1), std::cos(p1), 0);
+        auto list = parts;
+        list.push_back(plane(off * ev0, ev0));
+        list.push_back(plane(-off * ev1, -ev1));
+        cells.push_back(intersect(list));
+      }
+    }
+  }
+  if (cells.empty()) throw std::runtime_error("write_liggghts_deck: no insertion cell wider than the largest sphere");
+  std::string ins_region = cells[0];
+  if (cells.size() > 1) {
+    std::string body = "union " + std::to_string(cells.size());
+    for (const auto& c : cells) body += " " + c;
+    ins_region = new_region(body);
+  }
+
+  const std::size_t n = radii.size();
+  const double v0 = prm.initial_velocity;
+  const double slab_height = slab.z_max - slab.z_min;
+  const double batch_time = prm.gravity > 0 ? (std::sqrt(v0 * v0 + 2 * prm.gravity * slab_height) - v0) / prm.gravity
+                                            : slab_height / std::max(v0, 1e-3);
+  const long batch_steps = std::max(1L, std::lround(batch_time / dt));
+  long insert_steps = 1;
+  if (rain) {
+    deck << "fix ins all insert/rate/region seed " << kSeeds[2] << " distributiontemplate pdd1 nparticles " << n
+         << " particlerate " << num(prm.insertion_rate) << " insert_every " << batch_steps
+         << " overlapcheck yes all_in no vel constant 0. 0. " << num(-v0) << " region " << ins_region << "\n";
+    insert_steps = static_cast<long>(std::ceil(n / prm.insertion_rate / dt)) + batch_steps;
+  } else {
+    deck << "fix ins all insert/pack seed " << kSeeds[2] << " distributiontemplate pdd1 vel constant 0. 0. " << num(-v0)
+         << " insert_every once overlapcheck yes all_in no particles_in_region " << n << " region " << ins_region << "\n";
+  }
+  const long max_steps = static_cast<long>(std::ceil(prm.max_time / dt));
+  const long chunk = std::max(1L, std::lround(prm.settle_hold_time / dt));
+  insert_steps = std::min(insert_steps, max_steps);
+  const long loops = std::max(1L, (max_steps - insert_steps + chunk - 1) / chunk);
+  deck << "\nfix integr all nve/sphere\ncompute rke all erotate/sphere\n"
+       << "variable speed atom sqrt(vx*vx+vy*vy+vz*vz)\ncompute vmax all reduce max v_speed\n"
+       << "thermo_style custom step atoms ke c_rke c_vmax\nthermo " << std::max(1L, chunk) << "\n"
+       << "thermo_modify lost ignore norm no\n\n"
+       << "# Pour, then settle: stop when the kinetic energy (translational + rotational) per sphere is below\n"
+       << "# " << num(prm.settle_kinetic_energy) << " J and the largest speed below " << num(prm.settle_max_velocity)
+       << " m/s at the end of two\n# consecutive chunks of " << num(chunk * dt) << " s, or at max_time = "
+       << num(prm.max_time) << " s.\n"
+       << "run " << insert_steps << "\n"
+       << "variable energy equal ke+c_rke\nvariable fastest equal c_vmax\nvariable calm equal 0\n"
+       << "variable chunk loop " << loops << "\n"
+       << "label settle\n"
+       << "run " << chunk << " pre no post no\n"
+       << "if \"${energy} < " << num(prm.settle_kinetic_energy * n) << " && ${fastest} < "
+       << num(prm.settle_max_velocity) << "\" then \"variable calm equal $(v_calm+1)\" else \"variable calm equal 0\"\n"
+       << "if \"${calm} >= 2\" then \"jump SELF settled\"\n"
+       << "next chunk\njump SELF settle\nlabel settled\n"
+       << "write_dump all custom packing.dump id type x y z radius\n";
+  std::ofstream out(dir + "/in.packbed");
+  if (!out) throw std::runtime_error("cannot write " + dir + "/in.packbed");
+  out << deck.str();
+  if (!out) throw std::runtime_error("cannot write " + dir + "/in.packbed");
+}
+
+}  // namespace packbed

@@ -1,0 +1,22 @@
+#pragma once
+// Export of a scene as a LIGGGHTS 3.8 input deck (the paper's engine), so that large beds can be run
+// on a cluster with MPI and cross-checked against packbed's own DEM. Writes into `dir`:
+//   in.packbed          the deck: granular atoms, hertz/history pair and wall models, materials with
+//                       two atom types (1 particles, 2 walls) so wall friction/restitution differ,
+//                       primitive walls for the floor, outer wall and full-height volume-less tubes,
+//                       mesh/surface STL walls for plates, thick or short tubes, insertion cells shrunk
+//                       by the largest radius, pouring (insert/pack cloud or insert/rate/region rain),
+//                       a settling loop on kinetic energy, and `packing.dump` (id type x y z radius).
+//   *.stl               one ASCII STL per meshed wall.
+// The same slab, time step, skin and contact-law choices as dem_pack (limitForce on).
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+
+namespace packbed {
+
+// Throws std::runtime_error if `dir` cannot be written. Returns nothing; the deck is `dir`/in.packbed.
+void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, const std::string& dir);
+
+}  // namespace packbed

@@ -1,0 +1,99 @@
+// The LIGGGHTS bridge: deck contents, STL meshes, insertion cells; running it needs LIGGGHTS ([slow]).
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "packers/dem/liggghts_deck.hpp"
+
+using namespace packbed;
+
+namespace {
+
+Scene deck_scene(double thickness, DemParameters::Pouring pouring) {
+  Scene s;
+  s.name = "deck_test";
+  s.container.diameter = 0.030;
+  s.container.height = 0.06;
+  s.inserts.count = 1;
+  s.inserts.thickness = thickness;
+  s.inserts.height = 0.06;
+  s.inserts.radii = {0.0075};
+  s.plates.count = 2;
+  s.plates.thickness = thickness;
+  s.plates.height = 0.03;
+  s.plates.angles = {0.0, M_PI};
+  s.sizes.classes = {{2e-3, 1.0}};
+  s.amount.count = 200;
+  s.particle_wall.friction = 0.9;
+  s.dem.pouring = pouring;
+  s.dem.insertion_rate = 10000;
+  s.dem.max_time = 0.03;
+  return s;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("packbed_deck_" + name);
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+}  // namespace
+
+TEST_CASE("LIGGGHTS deck: materials, walls, meshes, insertion and dump", "[unit]") {
+  const std::string dir = fresh_dir("unit");
+  write_liggghts_deck(deck_scene(0.0, DemParameters::Pouring::rain), std::vector<double>(200, 1e-3), dir);
+  const std::string deck = slurp(dir + "/in.packbed");
+  CHECK(deck.find("atom_style granular") != std::string::npos);
+  CHECK(deck.find("pair_style gran model hertz tangential history limitForce on") != std::string::npos);
+  // Wall friction differs from particle friction through the second atom type.
+  CHECK(deck.find("coefficientFriction peratomtypepair 2 0.19 0.9 0.9 0.9") != std::string::npos);
+  // Full-height volume-less tube as a two-sided primitive; plates (shorter) as meshes.
+  CHECK(deck.find("primitive type 2 zcylinder 0.0075 0.0 0.0 limitForce on") != std::string::npos);
+  CHECK(deck.find("mesh n_meshes 2 meshes plate1 plate2") != std::string::npos);
+  CHECK(std::filesystem::exists(dir + "/plate1.stl"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/tube1.stl"));
+  CHECK(deck.find("insert/rate/region") != std::string::npos);
+  CHECK(deck.find("region r16 union 4") != std::string::npos);  // 2 annuli x 2 sectors
+  CHECK(deck.find("write_dump all custom packing.dump id type x y z radius") != std::string::npos);
+  // Plates start off the axis.
+  const std::string stl = slurp(dir + "/plate1.stl");
+  CHECK(stl.find("vertex 0.0005 0 0") != std::string::npos);
+}
+
+TEST_CASE("LIGGGHTS deck: thick walls become closed meshes", "[unit]") {
+  const std::string dir = fresh_dir("thick");
+  write_liggghts_deck(deck_scene(1e-3, DemParameters::Pouring::cloud), std::vector<double>(200, 1e-3), dir);
+  const std::string deck = slurp(dir + "/in.packbed");
+  CHECK(deck.find("mesh n_meshes 3 meshes tube1 plate1 plate2") != std::string::npos);
+  CHECK(deck.find("insert/pack") != std::string::npos);
+  const std::string tube = slurp(dir + "/tube1.stl");
+  std::size_t facets = 0;
+  for (std::size_t p = tube.find("facet normal"); p != std::string::npos; p = tube.find("facet normal", p + 1)) ++facets;
+  CHECK(facets % 6 == 0);  // inner face, outer face and top ring: two triangles each per segment
+  CHECK(facets >= 6 * 48);
+}
+
+TEST_CASE("LIGGGHTS runs the exported deck of a tiny scene", "[slow]") {
+  if (std::system("command -v liggghts > /dev/null 2>&1") != 0) {
+    WARN("liggghts not installed; skipped");
+    return;
+  }
+  const std::string dir = fresh_dir("run");
+  write_liggghts_deck(deck_scene(1e-3, DemParameters::Pouring::cloud), std::vector<double>(200, 1e-3), dir);
+  const int rc = std::system(("cd " + dir + " && liggghts -in in.packbed > log.txt 2>&1").c_str());
+  REQUIRE(rc == 0);
+  const std::string dump = slurp(dir + "/packing.dump");
+  CHECK(dump.find("ITEM: NUMBER OF ATOMS\n200\n") != std::string::npos);
+  CHECK(slurp(dir + "/log.txt").find("ERROR") == std::string::npos);
+}
