@@ -47,7 +47,7 @@ double sample_std(const std::vector<double>& v) {
 }
 
 // Lowest top of the free surface over columns of the given width lying inside radius R.
-double free_surface_level(const Packing& p, double R, double width, int& columns_used) {
+double free_surface_level(const Packing& p, double R, double width, int& columns_used, double& at_x, double& at_y) {
   const int n = std::max(1, static_cast<int>(std::floor(2 * R / width)));
   const double start = -0.5 * n * width;  // centred grid
   std::vector<double> top(static_cast<std::size_t>(n) * n, -INFINITY);
@@ -71,9 +71,14 @@ double free_surface_level(const Packing& p, double R, double width, int& columns
   }
   double level = INFINITY;
   columns_used = 0;
+  at_x = at_y = 0.0;
   for (std::size_t k = 0; k < top.size(); ++k)
     if ((usable[k] || !any_usable) && std::isfinite(top[k])) {
-      level = std::min(level, top[k]);
+      if (top[k] < level) {
+        level = top[k];
+        at_x = start + (static_cast<double>(k / static_cast<std::size_t>(n)) + 0.5) * width;
+        at_y = start + (static_cast<double>(k % static_cast<std::size_t>(n)) + 0.5) * width;
+      }
       ++columns_used;
     }
   if (!std::isfinite(level)) {  // container narrower than a column: the whole bed is one column
@@ -160,7 +165,7 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
 
   // Levelling.
   rep.column_width = column_width_diameters * d;
-  rep.level = free_surface_level(packing, R, rep.column_width, rep.columns);
+  rep.level = free_surface_level(packing, R, rep.column_width, rep.columns, rep.level_x, rep.level_y);
   std::vector<std::int32_t> kept;
   for (std::int32_t i = 0; i < static_cast<std::int32_t>(packing.size()); ++i)
     if (packing.centres(2, i) <= rep.level) kept.push_back(i);
@@ -175,7 +180,8 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
                      "the levelled bed (z = " + mm(rep.bed_z_min) + " .. " + mm(rep.bed_z_max) + ": " +
                          "3 mean diameters above the floor to the level " + mm(rep.level) + " minus the largest radius) is " +
                          mm(std::max(0.0, span)) + " high, less than one " + mm(ap.window_height) +
-                         " window; use a taller bed or a smaller analysis.window_height");
+                         " window (lowest column top at x = " + mm(rep.level_x) + ", y = " + mm(rep.level_y) +
+                         "); use a taller bed or a smaller analysis.window_height");
   for (std::int32_t i : kept) {
     const double z = packing.centres(2, i);
     if (z >= rep.bed_z_min && z <= rep.bed_z_max) ++rep.spheres_in_bed;
@@ -483,6 +489,7 @@ nlohmann::json to_json(const AnalysisReport& r) {
   por["level"] = r.level;
   por["bed"] = {{"z_min", r.bed_z_min}, {"z_max", r.bed_z_max}, {"floor_margin", r.floor_margin},
                 {"column_width", r.column_width}, {"columns", r.columns},
+                {"level_column_x", r.level_x}, {"level_column_y", r.level_y},
                 {"definition", "level = lowest column top (columns 2 mean diameters wide); bed = 3 mean diameters above the floor "
                                "to level minus the largest radius; spheres centred above the level excluded"}};
   por["spheres"] = {{"total", r.spheres}, {"below_level", r.spheres_below_level}, {"in_bed", r.spheres_in_bed}};

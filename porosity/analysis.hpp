@@ -98,6 +98,7 @@ struct StructureSummary {
 struct AnalysisReport {
   std::string method;  // "exact" or "mc": which one feeds `porosity` of the windows and the bulk
   double level = 0.0, column_width = 0.0;
+  double level_x = 0.0, level_y = 0.0;  // centre of the column that set the level [m]
   int columns = 0;
   double bed_z_min = 0.0, bed_z_max = 0.0, floor_margin = 0.0;
   std::int64_t spheres = 0, spheres_below_level = 0, spheres_in_bed = 0;
