@@ -27,7 +27,7 @@ double entering_root_trig(double A, double B, double C, double theta_max, bool t
   }
   const double f0 = A + B;
   if (f0 <= 0) return C < 0 ? 0.0 : kNoHit;  // starting inside: fire at once only if approaching
-  const double R = std::hypot(B, C);
+  const double R = std::sqrt(B * B + C * C);
   if (R == 0 || A >= R) return kNoHit;  // never reaches zero (A > R) or only touches (A = R)
   const double alpha = std::acos(std::clamp(-A / R, -1.0, 1.0));
   const double theta = wrap_2pi(std::atan2(C, B) + alpha);  // the root where f' = -R sin(.) < 0
@@ -59,7 +59,7 @@ double first_hit_fall_wall(const Wall& wall, const Vec3& c0, double r) {
           if (c0.z() < w.z_top) return kNoHit;  // beside the wall: only vertical faces below
           double dh = 0.0;  // horizontal distance from the ray to the wall's cross-section
           if constexpr (std::is_same_v<W, Tube>) {
-            const double rho = std::hypot(c0.x(), c0.y());
+            const double rho = std::sqrt(c0.x() * c0.x() + c0.y() * c0.y());
             dh = rho < w.r_inner ? w.r_inner - rho : (rho > w.r_outer ? rho - w.r_outer : 0.0);
           } else {
             const double cu = std::cos(w.angle), su = std::sin(w.angle);
@@ -67,7 +67,7 @@ double first_hit_fall_wall(const Wall& wall, const Vec3& c0, double r) {
             const double du = u < w.r_inner ? w.r_inner - u : (u > w.r_outer ? u - w.r_outer : 0.0);
             const double av = std::abs(v);
             const double dv = av > w.half_thickness ? av - w.half_thickness : 0.0;
-            dh = std::hypot(du, dv);
+            dh = std::sqrt(du * du + dv * dv);
           }
           if (dh >= r) return kNoHit;
           const double z_hit = w.z_top + std::sqrt((r - dh) * (r + dh));
@@ -80,7 +80,7 @@ double first_hit_fall_wall(const Wall& wall, const Vec3& c0, double r) {
 double first_sign_change_trig(double A, double B, double C, double theta_max) {
   const double scale = std::abs(A) + std::abs(B) + std::abs(C);
   if (scale == 0) return kNoHit;
-  const double R = std::hypot(B, C);
+  const double R = std::sqrt(B * B + C * C);
   if (R == 0 || std::abs(A) >= R) return kNoHit;
   const double phi = std::atan2(C, B), alpha = std::acos(std::clamp(-A / R, -1.0, 1.0));
   const bool zero_start = std::abs(A + B) <= 1e-13 * scale;

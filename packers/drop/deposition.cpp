@@ -35,7 +35,7 @@ bool on_flat_top(const Wall& w, const Vec3& p) {
   const double eps = 1e-12;
   if (std::holds_alternative<Floor>(w)) return true;
   if (const Tube* t = std::get_if<Tube>(&w)) {
-    const double rho = std::hypot(p.x(), p.y());
+    const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
     return rho > t->r_inner + eps && rho < t->r_outer - eps;
   }
   if (const Plate* q = std::get_if<Plate>(&w)) {
@@ -195,9 +195,19 @@ bool Deposition::admissible_entry(double x, double y, double r) const {
 
 void Deposition::gather(const Vec3& centre, double half, double r) {
   local_.clear();
+  const double limit = std::sqrt(3.0) * half + r + 1e-9 * r;
+  const double rho = std::sqrt(centre.x() * centre.x() + centre.y() * centre.y());
   for (int k = 0; k < static_cast<int>(walls_.walls.size()); ++k) {
-    const double d = signed_distance(walls_.walls[k], centre);
-    if (d - r <= std::sqrt(3.0) * half + 1e-9 * r) local_.push_back({true, k, Vec3::Zero(), r});
+    const Wall& w = walls_.walls[k];
+    // Cheap lower bounds of the distance first: most tubes are far from a given point.
+    if (const Tube* t = std::get_if<Tube>(&w)) {
+      if (std::abs(rho - 0.5 * (t->r_inner + t->r_outer)) - 0.5 * (t->r_outer - t->r_inner) > limit) continue;
+    } else if (const OuterWall* o = std::get_if<OuterWall>(&w)) {
+      if (o->radius - rho > limit) continue;
+    } else if (std::holds_alternative<Floor>(w)) {
+      if (centre.z() > limit) continue;
+    }
+    if (signed_distance(w, centre) <= limit) local_.push_back({true, k, Vec3::Zero(), r});
   }
   grid_.for_each_candidate(centre, half + r_max_ + r, [&](std::int32_t id) {
     local_.push_back({false, id, centres_[id], radii_[id] + r});
@@ -213,6 +223,13 @@ bool Deposition::covers(const Vec3& lo, const Vec3& hi) const {
     if (lo[k] < gather_centre_[k] - gather_half_ || hi[k] > gather_centre_[k] + gather_half_)
       return false;
   return true;
+}
+
+double Deposition::near_gap(const Obstacle& o, const Vec3& c, double r, double tol) const {
+  if (o.is_wall) return signed_distance(walls_.walls[o.id], c) - r;
+  const double d2 = (c - o.q).squaredNorm(), far = o.L + tol;
+  if (d2 > far * far) return 1.0;  // clearly apart: the exact value is never needed
+  return std::sqrt(d2) - o.L;
 }
 
 double Deposition::gap(const Obstacle& o, const Vec3& c, double r) const {
@@ -255,7 +272,7 @@ Deposition::Contact Deposition::classify(int k, const Vec3& c, double r) const {
       ct.shape = Shape::plane;
       ct.point = wp.point;
     } else {
-      ct.L = std::hypot(c.x() - ct.point.x(), c.y() - ct.point.y());
+      ct.L = Vec3(c.x() - ct.point.x(), c.y() - ct.point.y(), 0).norm();
     }
   } else {
     // A rim, a plate's top edge or a corner: the centre rolls about the touched point. Exact for a
@@ -311,10 +328,11 @@ double Deposition::fall_hit(const Vec3& c0, double r, int& sphere, int& wall) co
       wall = k;
     }
   }
-  const double L_max = r_max_ + r, seg = 2 * L_max;
-  for (double z_hi = c0.z();; z_hi -= seg) {
-    const double z_lo = z_hi - seg;
-    grid_.for_each_candidate(Vec3(c0.x(), c0.y(), 0.5 * (z_hi + z_lo)), 0.5 * seg + L_max,
+  // Cubes of half-edge L_max centred on the ray, one L_max apart, cover every sphere the ray can
+  // meet; after the cube at z_k, any sphere not yet seen is hit below z_k.
+  const double L_max = r_max_ + r;
+  for (double z_k = c0.z();; z_k -= L_max) {
+    grid_.for_each_candidate(Vec3(c0.x(), c0.y(), z_k), L_max,
                              [&](std::int32_t id) {
                                const Vec3& q = centres_[id];
                                const double L = radii_[id] + r;
@@ -328,10 +346,25 @@ double Deposition::fall_hit(const Vec3& c0, double r, int& sphere, int& wall) co
                                  wall = -1;
                                }
                              });
-    if (best != kNoHit && c0.z() - best >= z_lo) break;
-    if (z_lo < 0) break;
+    if (best != kNoHit && c0.z() - best >= z_k) break;
+    if (z_k - L_max < 0) break;
   }
   return best;
+}
+
+void Deposition::land(Vec3& c, double t, int hit_sphere, int hit_wall, double r) {
+  c.z() -= t;  // the floor is always below, so t is finite
+  if (hit_wall >= 0) {
+    const WallPoint wp = closest_point(walls_.walls[hit_wall], c);
+    c = wp.point + r * wp.normal;
+  }
+  if (hit_sphere >= 0) {
+    const Vec3 q = centres_[hit_sphere];
+    c = q + (radii_[hit_sphere] + r) * (c - q).normalized();
+  }
+  // The next stages roll downhill from here: gather a neighbourhood reaching lower than higher.
+  const double reach = r_max_ + r;
+  gather(c - Vec3(0, 0, 0.5 * reach), 1.5 * reach, r);
 }
 
 Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
@@ -344,19 +377,35 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
   std::vector<Vec3> normals;
   std::vector<double> gaps;
 
+  bool released = true;  // at the release point nothing is touched: fall at once
   for (;;) {
-    // Touched obstacles at the current position.
-    if (!covers(c, c) || gather_r_ != r) gather(c, reach, r);
     contacts.clear();
     normals.clear();
+    if (released) {
+      released = false;
+      ++out.events;
+      int hit_sphere, hit_wall;
+      const double t = fall_hit(c, r, hit_sphere, hit_wall);
+      land(c, t, hit_sphere, hit_wall, r);
+      continue;
+    }
+    // Touched obstacles at the current position.
+    if (!covers(c, c) || gather_r_ != r) gather(c, reach, r);
     gaps.resize(local_.size());
+    double worst = 0;
     for (int k = 0; k < static_cast<int>(local_.size()); ++k) {
-      gaps[k] = gap(local_[k], c, r);
+      gaps[k] = near_gap(local_[k], c, r, tol);
+      worst = std::min(worst, gaps[k]);
+    }
+    if (worst < -0.05 * tol) {  // a missed or approximate event left an overlap: push out first
+      out.overlap_corrections += push_out(c, r);
+      for (int k = 0; k < static_cast<int>(local_.size()); ++k) gaps[k] = near_gap(local_[k], c, r, tol);
+    }
+    for (int k = 0; k < static_cast<int>(local_.size()); ++k)
       if (gaps[k] <= tol) {
         contacts.push_back(classify(k, c, r));
         normals.push_back(contacts.back().normal);
       }
-    }
     const ConeProjection proj = project_gravity(normals);
     // A rest must be overlap-free; a push-out that did not converge (the approximate groove along
     // a rim) is not accepted: the sphere is re-dropped instead, and counted.
@@ -372,7 +421,6 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
     if (!proj.active.empty() && !proj.at_rest()) {
       for (int pass = 0; pass < 3; ++pass)
         for (int a : proj.active) snap(local_[contacts[a].obstacle], c, r);
-      out.overlap_corrections += push_out(c, r);
     }
     Stage st;
     st.c0 = c;
@@ -507,7 +555,7 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
         st.axis = b->point;
         st.pivot = a->point;
         st.L = (c - a->point).norm();
-        st.rho_c = std::hypot(c.x() - st.axis.x(), c.y() - st.axis.y());
+        st.rho_c = Vec3(c.x() - st.axis.x(), c.y() - st.axis.y(), 0).norm();
         st.psi0 = std::atan2(c.y() - st.axis.y(), c.x() - st.axis.x());
         const Vec3 az(-std::sin(st.psi0), std::cos(st.psi0), 0);
         const double sgn_n = b->normal.dot(Vec3(c.x() - st.axis.x(), c.y() - st.axis.y(), 0)) >= 0 ? 1.0 : -1.0;
@@ -559,18 +607,7 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
     if (st.kind == Stage::Kind::fall) {
       int hit_sphere, hit_wall;
       const double t = fall_hit(c, r, hit_sphere, hit_wall);
-      if (t == kNoHit) break;  // cannot happen: the floor is always below
-      c = st.at(t);
-      if (hit_wall >= 0) {
-        const WallPoint wp = closest_point(walls_.walls[hit_wall], c);
-        c = wp.point + r * wp.normal;
-      }
-      if (hit_sphere >= 0) {
-        const Vec3 q = centres_[hit_sphere];
-        c = q + (radii_[hit_sphere] + r) * (c - q).normalized();
-      }
-      gather(c, reach, r);
-      out.overlap_corrections += push_out(c, r);
+      land(c, t, hit_sphere, hit_wall, r);
       continue;
     }
 
@@ -581,12 +618,12 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
     if (!covers(bc - Vec3::Constant(br), bc + Vec3::Constant(br))) {
       gather(bc, std::max(br, 0.75 * reach), r);
       gaps.resize(local_.size());
-      for (int k = 0; k < static_cast<int>(local_.size()); ++k) gaps[k] = gap(local_[k], c, r);
+      for (int k = 0; k < static_cast<int>(local_.size()); ++k) gaps[k] = near_gap(local_[k], c, r, tol);
     }
 
     queue_.clear();
     queue_.push({st.s_end, Event::Kind::stage_end, -1});
-    const int samples = st.kind == Stage::Kind::arc ? 16 : 24;
+    const int samples = st.kind == Stage::Kind::arc ? 10 : 24;
     for (int k = 0; k < static_cast<int>(local_.size()); ++k) {
       const Obstacle& o = local_[k];
       const bool touching = gaps[k] <= tol;
@@ -639,7 +676,6 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
     }
     c = st.at(e.s);
     if (e.kind == Event::Kind::contact) snap(local_[e.obstacle], c, r);
-    out.overlap_corrections += push_out(c, r);
   }
   out.rested = false;
   out.centre = c;

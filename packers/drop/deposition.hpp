@@ -70,9 +70,11 @@ class Deposition {
   void gather(const Vec3& centre, double half, double r);
   bool covers(const Vec3& lo, const Vec3& hi) const;
   double gap(const Obstacle& o, const Vec3& c, double r) const;
+  double near_gap(const Obstacle& o, const Vec3& c, double r, double tol) const;
   Contact classify(int obstacle, const Vec3& c, double r) const;
   void snap(const Obstacle& o, Vec3& c, double r) const;
   int push_out(Vec3& c, double r) const;
+  void land(Vec3& c, double t, int hit_sphere, int hit_wall, double r);
   double fall_hit(const Vec3& c0, double r, int& obstacle_sphere, int& obstacle_wall) const;
 
   WallSet walls_;
