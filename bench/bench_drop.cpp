@@ -51,11 +51,23 @@ std::vector<double> polydisperse(std::int64_t n, std::uint64_t seed) {
   return radii;
 }
 
-void row(const char* name, std::int64_t n, const DropResult& r) {
-  std::printf("%-28s %9lld %9.3f %9.2f %8.2f %8lld %6lld %9.1f\n", name, static_cast<long long>(n),
-              r.stats.pack_s, 1e6 * r.stats.pack_s / n, static_cast<double>(r.stats.events) / n,
-              static_cast<long long>(r.stats.redrops), static_cast<long long>(r.stats.abandoned),
-              peak_rss_mb());
+double cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec + 1e-6 * u.ru_stime.tv_usec;
+}
+
+// Runs one packing and prints its row: wall and CPU seconds (the machine is shared, CPU time is
+// the fairer figure), microseconds of CPU per sphere, events per sphere, re-drops, peak RSS.
+void run(const char* name, const Scene& s, const std::vector<double>& radii) {
+  const double c0 = cpu_s();
+  const DropResult r = drop_pack(s, radii);
+  const double cpu = cpu_s() - c0;
+  const auto n = static_cast<double>(radii.size());
+  std::printf("%-26s %9lld %8.3f %8.3f %9.2f %7.2f %7lld %6lld %8.1f\n", name,
+              static_cast<long long>(radii.size()), r.stats.pack_s, cpu, 1e6 * cpu / n,
+              static_cast<double>(r.stats.events) / n, static_cast<long long>(r.stats.redrops),
+              static_cast<long long>(r.stats.abandoned), peak_rss_mb());
   std::fflush(stdout);
 }
 
@@ -63,23 +75,23 @@ void row(const char* name, std::int64_t n, const DropResult& r) {
 
 int main(int argc, char** argv) {
   const std::int64_t n_max = argc > 1 ? std::atoll(argv[1]) : 1000000;
-  std::printf("%-28s %9s %9s %9s %8s %8s %6s %9s\n", "case", "N", "seconds", "us/sphere",
-              "ev/sph", "redrops", "aband", "RSS[MB]");
-  {
-    const std::int64_t n = 40000;
-    const Scene s = paper_scene(7, 0.5);
-    row("system b, 7 inserts", n, drop_pack(s, polydisperse(n, 3)));
+  std::printf("%-26s %9s %8s %8s %9s %7s %7s %6s %8s\n", "case", "N", "wall[s]", "cpu[s]",
+              "us/sphere", "ev/sph", "redrops", "aband", "RSS[MB]");
+  for (int tubes : {7, 0}) {
+    const Scene s = paper_scene(tubes, 0.5);
+    run(tubes ? "system b, 7 inserts" : "system b, no inserts", s, polydisperse(40000, 3));
   }
-  {
-    const std::int64_t n = 40000;
-    const Scene s = paper_scene(0, 0.5);
-    row("system b, no inserts", n, drop_pack(s, polydisperse(n, 3)));
-  }
-  // Scaling: monodisperse 3 mm in a 240 mm cylinder (the 1e6 bed is about 0.5 m tall).
+  // Self-similar beds: monodisperse 3 mm, container diameter ~ N^(1/3) so the bed is about as
+  // tall as it is wide at every N.
   for (std::int64_t n = 1000; n <= n_max; n *= 10) {
-    Scene s = paper_scene(0, 3.0);
-    s.container.diameter = 0.240;
-    row("mono 3 mm, D = 240 mm", n, drop_pack(s, std::vector<double>(static_cast<std::size_t>(n), 1.5e-3)));
+    Scene s = paper_scene(0, 10.0);
+    s.container.diameter = std::cbrt(n * 27e-9 / (1.5 * 0.58));
+    run("mono, bed height ~ D", s, std::vector<double>(static_cast<std::size_t>(n), 1.5e-3));
+  }
+  // One container (the paper's 120 mm), ever taller beds.
+  for (std::int64_t n = 10000; n <= n_max; n *= 10) {
+    const Scene s = paper_scene(0, 10.0);
+    run("mono, D = 120 mm", s, std::vector<double>(static_cast<std::size_t>(n), 1.5e-3));
   }
   return 0;
 }

@@ -584,7 +584,10 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
           st.kind = Stage::Kind::fall;
         }
         double s_dom = first_sign_change_trig(K, Bd, Cd, M_PI);
-        s_dom = std::min(s_dom, M_PI) * (1 - 1e-9);
+        // Horizontally the centre stays within L of the pivot: the azimuth can change by at most
+        // the angle of a chord 2L (guards the root finder's rare miss at a grazing start).
+        const double chord_angle = 2 * std::asin(std::min(1.0, st.L / std::max(st.rho_c, 1e-300)));
+        s_dom = std::min({s_dom, M_PI, chord_angle}) * (1 - 1e-9);
         // End of the stage: descent stops or a multiplier vanishes.
         auto ends = [&](double s) {
           const Vec3 x = st.at(s), t = st.velocity(s).normalized();
