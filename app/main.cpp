@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add_compare_command(app);
   add_sweep_command(app);
   add_calibrate_command(app);
+  add_export_command(app);
   app.require_subcommand(0, 1);
 
   try {
