@@ -1,6 +1,9 @@
 // DEM speed on the LIGGGHTS comparison scene: 3,500 glass spheres of 3.2 mm dropped at once (a cloud)
 // into a 45 mm cylinder, dt = 5e-6 s. Prints microseconds per particle-step for each thread count.
-//   bench_dem [physical_time_s=0.5] [threads=1,2] [dt=5e-6] [count=3500] [skin_m=0 (default 0.25 d)]
+//   bench_dem [physical_time_s=0.5] [threads=1,2] [dt=5e-6] [count=3500] [skin_m=0 (default 0.1 d)]
+//   bench_dem deck DIR [physical_time_s=0.5] [dt=5e-6] [count=3500]
+//       writes the LIGGGHTS 3.8 deck of the same scene (bench/liggghts/compare runs both).
+// The packing of the first thread count is written to ./packbed_packing.csv (x,y,z,radius).
 // CPU time is printed beside wall time: on a shared machine wall time includes waiting for a core.
 #include <ctime>
 #include <cstdio>
@@ -11,6 +14,7 @@
 
 #include "core/scene.hpp"
 #include "packers/dem/dem_packer.hpp"
+#include "packers/dem/liggghts_deck.hpp"
 
 using namespace packbed;
 
@@ -22,18 +26,7 @@ double cpu_seconds() {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
-  const double physical_time = argc > 1 ? std::atof(argv[1]) : 0.5;
-  std::vector<int> thread_counts;
-  {
-    std::stringstream list(argc > 2 ? argv[2] : "1,2");
-    std::string item;
-    while (std::getline(list, item, ',')) thread_counts.push_back(std::atoi(item.c_str()));
-  }
-  const double dt = argc > 3 ? std::atof(argv[3]) : 5e-6;
-  const int count = argc > 4 ? std::atoi(argv[4]) : 3500;
-  const double skin = argc > 5 ? std::atof(argv[5]) : 0.0;
-
+Scene bench_scene(int count, double dt, double physical_time, double skin) {
   Scene scene;
   scene.name = "bench_dem_45mm";
   scene.container.diameter = 0.045;
@@ -46,9 +39,38 @@ int main(int argc, char** argv) {
   scene.particle_wall = ContactLaw{0.19, 0.93};
   scene.dem.dt = dt;
   scene.dem.pouring = DemParameters::Pouring::cloud;
+  // One explicit cloud slab for both engines: 3,500 spheres at packing fraction ~0.2 after LIGGGHTS'
+  // region is shrunk by the radius (insert/pack then places them all).
+  scene.dem.insertion_z_min = 0.0;
+  scene.dem.insertion_z_max = 0.2 * count / 3500.0;
   scene.dem.max_time = physical_time;
   scene.dem.skin = skin;
   scene.dem.settle_kinetic_energy = 0;  // run the full physical time: same work as the LIGGGHTS run
+  return scene;
+}
+
+int main(int argc, char** argv) {
+  if (argc > 2 && std::string(argv[1]) == "deck") {
+    const double time = argc > 3 ? std::atof(argv[3]) : 0.5;
+    const double dt = argc > 4 ? std::atof(argv[4]) : 5e-6;
+    const int count = argc > 5 ? std::atoi(argv[5]) : 3500;
+    const Scene scene = bench_scene(count, dt, time, 0.0);
+    write_liggghts_deck(scene, std::vector<double>(count, 1.6e-3), argv[2]);
+    std::printf("deck written to %s/in.packbed\n", argv[2]);
+    return 0;
+  }
+  const double physical_time = argc > 1 ? std::atof(argv[1]) : 0.5;
+  std::vector<int> thread_counts;
+  {
+    std::stringstream list(argc > 2 ? argv[2] : "1,2");
+    std::string item;
+    while (std::getline(list, item, ',')) thread_counts.push_back(std::atoi(item.c_str()));
+  }
+  const double dt = argc > 3 ? std::atof(argv[3]) : 5e-6;
+  const int count = argc > 4 ? std::atoi(argv[4]) : 3500;
+  const double skin = argc > 5 ? std::atof(argv[5]) : 0.0;
+
+  const Scene scene = bench_scene(count, dt, physical_time, skin);
   const std::vector<double> radii(count, 1.6e-3);
 
   std::printf("# bench_dem: %d spheres d = 3.2 mm, 45 mm cylinder, cloud, dt = %g s, %g s physical\n", count, dt,
@@ -65,6 +87,14 @@ int main(int argc, char** argv) {
                 s.per_particle_step_s * 1e6, cpu / particle_steps * 1e6, s.final_kinetic_energy / s.inserted,
                 s.max_overlap_rel, s.final_max_overlap_rel);
     for (const auto& w : s.warnings) std::printf("#   %s\n", w.c_str());
+    if (t == thread_counts.front()) {
+      std::FILE* f = std::fopen("packbed_packing.csv", "w");
+      std::fprintf(f, "x,y,z,radius\n");
+      for (std::size_t i = 0; i < r.packing.size(); ++i)
+        std::fprintf(f, "%.9g,%.9g,%.9g,%.9g\n", r.packing.centres(0, i), r.packing.centres(1, i),
+                     r.packing.centres(2, i), r.packing.radii[i]);
+      std::fclose(f);
+    }
     std::fflush(stdout);
   }
   return 0;

@@ -174,7 +174,7 @@ void Stepper<Model>::evaluate_forces(double history_dt) {
     tally[t] = s;
     if (nt > 1) {
       // Sum the buffers in thread order: reproducible for a given thread count.
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait  // the end of the region is the barrier
       for (int i = 0; i < n; ++i) {
         Vec3 f = thread_force_[0].col(i), tq = thread_torque_[0].col(i);
         for (int u = 1; u < team; ++u) {
@@ -207,7 +207,7 @@ void Stepper<Model>::kick_drift() {
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     double worst = 0.0;
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (int i = 0; i < n; ++i) {
       p_.velocity.col(i) += (half * p_.inv_mass[i]) * p_.force.col(i);
       p_.angular_velocity.col(i) += (half * p_.inv_inertia[i]) * p_.torque.col(i);
@@ -231,7 +231,7 @@ void Stepper<Model>::kick() {
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     ThreadTally s;
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (int i = 0; i < n; ++i) {
       p_.velocity.col(i) += (half * p_.inv_mass[i]) * p_.force.col(i);
       p_.angular_velocity.col(i) += (half * p_.inv_inertia[i]) * p_.torque.col(i);
