@@ -87,3 +87,21 @@ TEST_CASE("drop: 16 plates leave the wedges near the axis empty, entries stay ad
     rho_min = std::min(rho_min, std::hypot(res.packing.centres(0, i), res.packing.centres(1, i)));
   CHECK(rho_min >= 1.5e-3 / std::sin(M_PI / 16) * (1 - 1e-9));
 }
+
+TEST_CASE("drop: full-size systems (120 mm, 40,000 spheres)", "[slow]") {
+  struct Case {
+    int tubes, plates;
+    double thickness;
+    bool poly;
+  };
+  const Case cases[] = {{7, 0, 0.0, false}, {7, 0, 0.0, true}, {3, 0, 1e-3, true},
+                        {6, 16, 0.0, true}, {3, 8, 1e-3, true}};
+  std::uint64_t seed = 1;
+  for (const Case& c : cases) {
+    const Scene s = make_scene(0.12, 0.3, c.tubes, c.plates, c.thickness, 3e-3, 40000, seed);
+    const auto radii = c.poly ? polydisperse_radii(40000, seed + 10) : std::vector<double>(40000, 1.5e-3);
+    INFO("tubes " << c.tubes << " plates " << c.plates << " thickness " << c.thickness);
+    require_valid(s, drop_pack(s, radii), 40000);
+    ++seed;
+  }
+}
