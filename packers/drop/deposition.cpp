@@ -46,6 +46,27 @@ bool on_flat_top(const Wall& w, const Vec3& p) {
   return false;
 }
 
+// closest_point for the common cases of the packing loop, without the general clamp: the faces of
+// the outer wall and of tubes below their top (radial distance and normal). Everything else, rims
+// and tops included, goes to the general query. Same conventions as geometry/wall.cpp.
+WallPoint fast_wall_point(const Wall& w, const Vec3& x) {
+  if (const OuterWall* o = std::get_if<OuterWall>(&w)) {
+    const double rho = std::sqrt(x.x() * x.x() + x.y() * x.y());
+    const Vec3 er = rho > 0 ? Vec3(x.x() / rho, x.y() / rho, 0) : Vec3(1, 0, 0);
+    return {Vec3(o->radius * er.x(), o->radius * er.y(), x.z()), -er, o->radius - rho};
+  }
+  if (const Tube* t = std::get_if<Tube>(&w)) {
+    const double rho = std::sqrt(x.x() * x.x() + x.y() * x.y());
+    if (x.z() <= t->z_top && x.z() >= 0 && rho > 0 && (rho < t->r_inner || rho > t->r_outer)) {
+      const Vec3 er(x.x() / rho, x.y() / rho, 0);
+      if (rho < t->r_inner)
+        return {Vec3(t->r_inner * er.x(), t->r_inner * er.y(), x.z()), -er, t->r_inner - rho};
+      return {Vec3(t->r_outer * er.x(), t->r_outer * er.y(), x.z()), er, rho - t->r_outer};
+    }
+  }
+  return closest_point(w, x);
+}
+
 Vec3 horizontal_unit(const Vec3& v) {
   Vec3 h(v.x(), v.y(), 0);
   const double n = h.norm();
@@ -226,7 +247,7 @@ bool Deposition::covers(const Vec3& lo, const Vec3& hi) const {
 }
 
 double Deposition::near_gap(const Obstacle& o, const Vec3& c, double r, double tol) const {
-  if (o.is_wall) return signed_distance(walls_.walls[o.id], c) - r;
+  if (o.is_wall) return fast_wall_point(walls_.walls[o.id], c).distance - r;
   const double d2 = (c - o.q).squaredNorm(), far = o.L + tol;
   if (d2 > far * far) return 1.0;  // clearly apart: the exact value is never needed
   return std::sqrt(d2) - o.L;
@@ -653,12 +674,12 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
         if (std::holds_alternative<Floor>(w) && st.kind == Stage::Kind::arc) {
           s = first_hit_circle_plane(st.arc, st.s_end, kUp, r, touching);
         } else {
-          if (signed_distance(w, bc) - r > br + tol) continue;
+          if (fast_wall_point(w, bc).distance - r > br + tol) continue;
           s = first_entry(
               [&](double x, double& dg) {
                 Vec3 p, vel;
                 st.eval(x, p, vel);
-                const WallPoint wp = closest_point(w, p);
+                const WallPoint wp = fast_wall_point(w, p);
                 dg = wp.normal.dot(vel);
                 return wp.distance - r;
               },
