@@ -105,3 +105,16 @@ TEST_CASE("drop: full-size systems (120 mm, 40,000 spheres)", "[slow]") {
     ++seed;
   }
 }
+
+TEST_CASE("drop: short tubes and plates buried in the bed (rims and top edges carry spheres)",
+          "[physics]") {
+  // Rolling in the groove of a sphere and a rim or plate edge treats the touched edge point as a
+  // fixed pivot (it would slide along the edge); the overlap-free rest check turns the rare miss
+  // into a counted re-drop instead of an overlap.
+  Scene s = make_scene(0.06, 0.1, 3, 8, 0.0, 3e-3, 6000, 3);
+  s.inserts.height = 0.010;
+  s.plates.height = 0.015;
+  const DropResult res = drop_pack(s, polydisperse_radii(6000, 3));
+  require_valid(s, res, 6000);
+  CHECK(res.stats.redrops <= 60);
+}
