@@ -3,67 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <sstream>
 
 #include "core/input_error.hpp"
 #include "core/rng.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/drop/deposition.hpp"
+#include "packers/drop/entry_sampler.hpp"
 
 namespace packbed {
-namespace {
-
-// Entry positions for one radius: rejection sampling in the disk, and for scenes where admissible
-// spots are rare (narrow wedges, thick walls) a fallback list from a scan of the cross-section.
-class EntrySampler {
- public:
-  EntrySampler(const drop::Deposition& bed, double R) : bed_(bed), R_(R) {}
-
-  bool draw(double r, Rng& rng, double& x, double& y) {
-    const double reach = R_ - r;
-    if (reach <= 0) return false;
-    auto& scan = scanned_[r];
-    if (!scan.done) {
-      for (int attempt = 0; attempt < 2000; ++attempt) {
-        rng.in_disk(reach, x, y);
-        if (bed_.admissible_entry(x, y, r)) return true;
-      }
-      // Rare: list the admissible points of a fine lattice once (walls only: the bed is not yet
-      // known to block them), then draw from them with a random offset.
-      const double h = r / 4;
-      for (double py = -reach; py <= reach; py += h)
-        for (double px = -reach; px <= reach; px += h)
-          if (px * px + py * py <= reach * reach && bed_.admissible_entry(px, py, r))
-            scan.points.emplace_back(px, py);
-      scan.done = true;
-      if (scan.points.empty()) return false;
-    }
-    if (scan.points.empty()) return false;
-    for (int attempt = 0; attempt < 200; ++attempt) {
-      const auto& p = scan.points[rng.below(scan.points.size())];
-      x = p.first + (rng.uniform() - 0.5) * r / 4;
-      y = p.second + (rng.uniform() - 0.5) * r / 4;
-      if (x * x + y * y <= reach * reach && bed_.admissible_entry(x, y, r)) return true;
-    }
-    const auto& p = scan.points[rng.below(scan.points.size())];
-    x = p.first;
-    y = p.second;
-    return bed_.admissible_entry(x, y, r);
-  }
-
- private:
-  struct Scan {
-    bool done = false;
-    std::vector<std::pair<double, double>> points;
-  };
-  const drop::Deposition& bed_;
-  double R_;
-  std::map<double, Scan> scanned_;
-};
-
-}  // namespace
-
 namespace drop {
 
 DropResult pack(const Scene& scene, const std::vector<double>& radii, const Progress& progress,
