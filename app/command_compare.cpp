@@ -1,5 +1,6 @@
 // `packbed compare`: the same scene and seed through several methods, one table of porosity, error
 // and speed against the reference method. Parse -> load scene -> run each -> write; no physics here.
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -14,6 +15,11 @@
 #include "app/progress_bar.hpp"
 #include "core/input_error.hpp"
 #include "core/output_dir.hpp"
+#include "core/packing_io.hpp"
+#include "core/size_distribution.hpp"
+#if __has_include("packers/dem/liggghts_deck.hpp")
+#include "packers/dem/liggghts_deck.hpp"
+#endif
 
 namespace packbed {
 namespace {
@@ -31,11 +37,11 @@ std::vector<std::string> split_list(const std::string& text) {
 
 std::vector<std::string> parse_methods(const std::string& text) {
   const std::vector<std::string> items = split_list(text);
-  if (items.empty()) throw InputError("--methods", "give at least one method (drop, dem, liggghts)");
+  if (items.empty()) throw InputError("--methods", "give at least one method (drop, dem, drop+dem, liggghts)");
   for (std::size_t k = 0; k < items.size(); ++k) {
     const std::string& m = items[k];
-    if (m != "drop" && m != "dem" && m != "liggghts")
-      throw InputError("--methods", "unknown method '" + m + "' (valid: drop, dem, liggghts)");
+    if (m != "drop" && m != "dem" && m != "drop+dem" && m != "liggghts")
+      throw InputError("--methods", "unknown method '" + m + "' (valid: drop, dem, drop+dem, liggghts)");
     for (std::size_t j = 0; j < k; ++j)
       if (items[j] == m) throw InputError("--methods", "method '" + m + "' given twice");
   }
@@ -52,16 +58,44 @@ bool on_path(const std::string& program) {
   return false;
 }
 
-// Why liggghts cannot run in this build; compare has no LIGGGHTS driver until the DEM layer exports
-// a deck (packers/dem/liggghts_deck.hpp).
-std::string liggghts_note() {
 #if __has_include("packers/dem/liggghts_deck.hpp")
-  const std::string exporter = "a LIGGGHTS deck exporter exists but compare does not drive it yet";
+constexpr bool have_liggghts_exporter = true;
 #else
-  const std::string exporter = "this build has no LIGGGHTS deck exporter (packers/dem/liggghts_deck.hpp)";
+constexpr bool have_liggghts_exporter = false;
 #endif
-  return "skipped: " + exporter + (on_path("liggghts") ? "; the liggghts program is on PATH" :
-                                                         "; the liggghts program is not on PATH");
+
+// Empty when liggghts can run here; otherwise why not (the note shown in the table).
+std::string liggghts_skip_note() {
+  if (!have_liggghts_exporter) return "skipped: this build has no LIGGGHTS deck exporter (packers/dem/liggghts_deck.hpp)";
+  if (!on_path("liggghts")) return "skipped: the liggghts program is not on PATH";
+  return "";
+}
+
+// The exported deck run by the installed LIGGGHTS (one process) in a scratch directory, its final dump
+// read back and analysed like our own packings. The deck directory is returned for the output.
+PackRun run_liggghts(const Scene& scene, const fs::path& deck_dir) {
+  PackRun run;
+  run.scene = scene;
+  run.method = "liggghts";
+#if __has_include("packers/dem/liggghts_deck.hpp")
+  fs::create_directories(deck_dir);
+  write_liggghts_deck(scene, draw_radii(scene), deck_dir.string());
+  const auto start = std::chrono::steady_clock::now();
+  const std::string command = "cd '" + deck_dir.string() + "' && liggghts -echo none -log log.liggghts -in in.packbed "
+                              "> liggghts.out 2>&1";
+  const int status = std::system(command.c_str());
+  run.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (status != 0 || !fs::exists(deck_dir / "packing.dump"))
+    throw std::runtime_error("liggghts failed on the exported deck (see " + (deck_dir / "log.liggghts").string() + ")");
+  run.packing = read_packing((deck_dir / "packing.dump").string());
+  run.method_report = {{"deck", "in.packbed"}, {"program", "liggghts"}};
+  const auto analyse_start = std::chrono::steady_clock::now();
+  run.analysis = analyse(run.packing, scene);
+  run.analyse_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - analyse_start).count();
+#else
+  (void)deck_dir;
+#endif
+  return run;
 }
 
 std::string profiles_svg(const std::vector<PackRun>& runs) {
@@ -102,7 +136,7 @@ void add_compare_command(CLI::App& app) {
   CLI::App* compare = app.add_subcommand(
       "compare", "pack the same scene and seed with several methods; porosity, error and speed-up against dem");
   add_scene_options(*compare, options->scene);
-  compare->add_option("--methods", options->methods, "comma-separated: drop, dem, liggghts (default drop,dem)");
+  compare->add_option("--methods", options->methods, "comma-separated: drop, dem, drop+dem, liggghts (default drop,dem)");
   compare->add_option("--threads", options->threads, "threads per run (0 = all cores)")->check(CLI::NonNegativeNumber);
   compare->add_option("--out", options->out, "write compare.md, compare.csv, profiles.svg and <method>/ here")
       ->required();
@@ -114,11 +148,19 @@ void add_compare_command(CLI::App& app) {
 
     std::vector<PackRun> runs;
     std::vector<CompareEntry> entries;
+    fs::path deck;  // where liggghts ran, if it did
     for (const std::string& method : methods) {
       if (method == "liggghts") {
-        const std::string note = liggghts_note();
-        std::cerr << "packbed: compare: liggghts " << note << "\n";
-        entries.push_back(skipped_entry(method, note));
+        const std::string note = liggghts_skip_note();
+        if (!note.empty()) {
+          std::cerr << "packbed: compare: liggghts " << note << "\n";
+          entries.push_back(skipped_entry(method, note));
+          continue;
+        }
+        deck = fs::temp_directory_path() / ("packbed_liggghts_" + std::to_string(::getpid()));
+        std::cerr << "packbed: compare: running the exported deck with liggghts in " << deck.string() << "\n";
+        runs.push_back(run_liggghts(scene, deck));
+        entries.push_back(compare_entry(runs.back()));
         continue;
       }
       std::cerr << "packbed: compare: packing with " << method << "\n";
@@ -146,6 +188,11 @@ void add_compare_command(CLI::App& app) {
     out.file("profiles.svg") << profiles_svg(runs);
     out.commit();
     created.keep = true;
+    if (!deck.empty()) {  // keep the deck and LIGGGHTS' log beside the run, drop the scratch copy
+      std::error_code ec;
+      fs::copy(deck, fs::path(options->out) / "liggghts" / "deck", fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+      fs::remove_all(deck, ec);
+    }
   });
 }
 

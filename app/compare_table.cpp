@@ -23,6 +23,13 @@ std::string signed_fixed(double v, int digits) {
   return buf;
 }
 
+// 994x, 12.5x, 0.00171x: three significant digits whatever the size.
+std::string speedup_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, v >= 100 ? "%.0fx" : "%.3gx", v);
+  return buf;
+}
+
 std::string exact(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -77,7 +84,7 @@ TextTable summary_table(const CompareTable& t) {
                         r.is_reference ? "0" : signed_fixed(r.error_abs, 4),
                         r.is_reference ? "0" : signed_fixed(100 * r.error_rel, 2) + " %",
                         r.is_reference ? "0" : fixed(r.max_cell_error_abs, 4), fixed(e.pack_s, 3),
-                        fixed(e.analyse_s, 3), r.is_reference ? "1" : fixed(r.speedup, 1) + "x"});
+                        fixed(e.analyse_s, 3), r.is_reference ? "1" : speedup_text(r.speedup)});
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #                            [--particles N] [--only validation|systems] [--dod 3.5,4.2]
 #
 # --dod limits the 22 mm validation to those D/d values (the small beds, for dem).
+# --only tables rebuilds the Markdown tables from the CSVs already in --out, packing nothing.
 #
 # drop runs the full beds of the paper (40,000 spheres, 120 mm) in seconds. dem of 40,000 spheres takes
 # hours on this machine; with dem, give --particles to pack smaller beds (the five 30 mm windows must
@@ -46,7 +47,11 @@ count_args=()
 # (they overlap, spread evenly over the levelled bed) for every particle size.
 validation() {
   local table="$out/validation_22mm.md" csv="$out/validation_22mm.csv"
+  # Rows of methods not run now are kept, so drop and dem can be run separately into one table.
+  local kept=""
+  [[ -f "$csv" ]] && kept=$(tail -n +2 "$csv" | awk -F, -v run=",$methods," 'index(run, "," $1 ",") == 0')
   echo "method,D_over_d,d_m,particles,porosity,std,pack_s" > "$csv"
+  [[ -n "$kept" ]] && echo "$kept" >> "$csv"
   local IFS_old=$IFS
   tail -n +2 "$reference/validation_22mm.csv" | while IFS=, read -r dod sim exp dk js so; do
     [[ -n "$dods" && "$dods" != *",$dod,"* ]] && continue
@@ -67,13 +72,18 @@ validation() {
     done
   done
   IFS=$IFS_old
+  validation_table
+}
+
+validation_table() {
+  local table="$out/validation_22mm.md" csv="$out/validation_22mm.csv"
   {
-    echo "## 22 mm validation (monodisperse polypropylene; methods: $methods)"
+    echo "## 22 mm validation (monodisperse polypropylene)"
     echo
     echo "| D/d | method | packbed | ± std | paper (LIGGGHTS) | experiment | De Klerk | Jeschar | Sonntag | packbed − paper |"
     echo "| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
     tail -n +2 "$reference/validation_22mm.csv" | while IFS=, read -r dod sim exp dk js so; do
-      grep "^[a-z]*,$dod," "$csv" | while IFS=, read -r m _ _ n e s t; do
+      { grep "^[a-z]*,$dod," "$csv" || true; } | while IFS=, read -r m _ _ n e s t; do
         if [[ -z "$e" ]]; then
           echo "| $dod | $m | failed | | $sim | ${exp:--} | $dk | $js | $so | |"
         else
@@ -92,6 +102,10 @@ systems() {
     "$packbed" sweep --preset "$sys" --inserts 0..7 --method "$methods" "${count_args[@]}" \
       --out "$out/system_$sys" > "$out/system_$sys.log"
   done
+  systems_table
+}
+
+systems_table() {
   local table="$out/systems_abc.md"
   {
     echo "## Systems a-c: 0-7 volume-less inserts in the 120 mm cylinder (methods: $methods)"
@@ -121,7 +135,9 @@ systems() {
 
 case "$only" in
   validation) validation ;;
+  validation-table) validation_table ;;
   systems) systems ;;
   all) validation; echo; systems ;;
-  *) echo "reproduce.sh: --only validation|systems" >&2; exit 2 ;;
+  tables) validation_table; echo; systems_table ;;
+  *) echo "reproduce.sh: --only validation|systems|tables" >&2; exit 2 ;;
 esac

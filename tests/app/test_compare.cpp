@@ -126,15 +126,13 @@ TEST_CASE("packbed compare on a tiny scene reports exactly the numbers of the in
   const std::string scene_file = tiny_scene();
   const fs::path dir = scratch_dir() / "compare_out";
   fs::remove_all(dir);
-  const auto r = run_packbed("compare --scene '" + scene_file + "' --methods drop,liggghts --threads 1 --out '" +
+  const auto r = run_packbed("compare --scene '" + scene_file + "' --methods drop --threads 1 --out '" +
                              dir.string() + "'");
   INFO(r.err);
   REQUIRE(r.code == 0);
-  CHECK(r.err.find("liggghts skipped") != std::string::npos);  // the note on stderr ...
-  CHECK(r.out.find("skipped") != std::string::npos);           // ... and in the table
+  CHECK(r.out.find("drop (ref)") != std::string::npos);
   for (const char* f : {"compare.csv", "compare.md", "profiles.svg", "drop/report.json", "drop/particles.csv"})
     CHECK(fs::exists(dir / f));
-  CHECK_FALSE(fs::exists(dir / "liggghts"));
 
   SceneOptions options;
   options.scene_file = scene_file;
@@ -152,8 +150,6 @@ TEST_CASE("packbed compare on a tiny scene reports exactly the numbers of the in
   REQUIRE(run.analysis.cells.size() == 2);
   for (const CellPorosity& c : run.analysis.cells)
     CHECK(std::stod(drop["cell:" + c.cell.name]) == Approx(c.porosity).epsilon(1e-14));
-  CHECK(rows["liggghts"]["status"] == "skipped");
-  CHECK(rows["liggghts"]["porosity_mean"].empty());
 
   // The run written into DIR/drop is the one in the table.
   const auto report = nlohmann::json::parse(slurp(dir / "drop" / "report.json"));
@@ -191,4 +187,27 @@ TEST_CASE("packbed compare with dem: drop's error and speed-up are measured agai
   CHECK(std::stod(drop["speedup"]) == Approx(std::stod(dem["pack_s"]) / std::stod(drop["pack_s"])));
   const auto report = nlohmann::json::parse(slurp(dir / "dem" / "report.json"));
   CHECK(report["porosity"]["bulk"]["mean"].get<double>() == e_dem);
+}
+
+TEST_CASE("packbed compare with liggghts: run from the exported deck when installed, else a noted skip", "[slow]") {
+  const fs::path dir = scratch_dir() / "compare_liggghts";
+  fs::remove_all(dir);
+  const auto r = run_packbed("compare --scene '" + tiny_scene() + "' --methods drop,liggghts --out '" + dir.string() + "'");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  auto rows = read_table(dir / "compare.csv");
+  REQUIRE(rows.count("liggghts") == 1);
+  auto& lig = rows["liggghts"];
+  if (lig["status"] == "skipped") {
+    CHECK(r.err.find("liggghts skipped") != std::string::npos);  // the note on stderr ...
+    CHECK(!lig["note"].empty());                                 // ... and in the table
+    CHECK_FALSE(fs::exists(dir / "liggghts"));
+  } else {
+    CHECK(lig["status"] == "ran");
+    CHECK(fs::exists(dir / "liggghts" / "deck" / "in.packbed"));
+    const auto report = nlohmann::json::parse(slurp(dir / "liggghts" / "report.json"));
+    CHECK(report["porosity"]["bulk"]["mean"].get<double>() == std::stod(lig["porosity_mean"]));
+    CHECK(std::stod(lig["error_abs"]) ==
+          Approx(std::stod(lig["porosity_mean"]) - std::stod(rows["drop"]["porosity_mean"])));
+  }
 }
