@@ -14,8 +14,8 @@ int main(int argc, char** argv) {
   std::string method = "drop", out;
   int threads = 0;
   add_scene_options(app, scene);
-  app.add_option("--method", method, "packer: dem (reference) or drop (fast)")
-      ->check(CLI::IsMember({"dem", "drop"}));
+  app.add_option("--method", method, "packer: dem (reference), drop (fast) or drop+dem (drop, then DEM relaxation)")
+      ->check(CLI::IsMember({"dem", "drop", "drop+dem"}));
   app.add_option("--threads", threads, "threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   app.add_option("--out", out, "write particles, report and profiles into this directory");
   add_check_command(app);

@@ -81,6 +81,7 @@ struct DemParameters {
   double max_time = 3.0;                // [s] physical time limit
   double skin = 0.0;                    // [m]; 0 = 0.1 * smallest diameter (dem packer default)
   double gravity = 9.81;                // [m/s^2]
+  double relax_time = 0.05;             // [s] DEM relaxation of a drop bed (--method drop+dem)
 };
 
 struct DropParameters {

@@ -46,6 +46,90 @@ void check_inputs(const Scene& scene, const std::vector<double>& radii, int thre
     throw InputError("particle_wall.restitution", "must be in (0, 1]");
 }
 
+// dt from the scene (explicit, or a fraction of the Rayleigh time of the smallest sphere), with the
+// under-resolution warning. Shared by pouring and relaxing so both step at the same dt.
+void choose_time_step(const Scene& scene, double r_min, DemStats& st) {
+  const DemParameters& prm = scene.dem;
+  st.rayleigh_time_s = dem::rayleigh_time(r_min, scene.particle_material);
+  st.dt_s = prm.dt > 0 ? prm.dt : prm.rayleigh_fraction * st.rayleigh_time_s;
+  if (st.dt_s > 0.2 * st.rayleigh_time_s)
+    st.warnings.push_back("dt = " + fmt(st.dt_s) + " s is " + fmt(st.dt_s / st.rayleigh_time_s) +
+                          " of the Rayleigh time (above 0.2: contacts may be under-resolved)");
+}
+
+dem::StepperSettings stepper_settings(const Scene& scene, double dt, double r_min, double top_z, int threads) {
+  const DemParameters& prm = scene.dem;
+  dem::StepperSettings settings;
+  settings.dt = dt;
+  settings.gravity = Vec3(0, 0, -prm.gravity);
+  // 0.1 d: on the 45 mm bench 0.05-0.25 d were within 10 % of each other, 0.1 d the cheapest.
+  settings.skin = prm.skin > 0 ? prm.skin : 0.1 * 2 * r_min;
+  settings.threads = threads;
+  // Nothing should move faster than a fall from the highest sphere (plus the release speed).
+  const double fall_speed = std::sqrt(prm.initial_velocity * prm.initial_velocity + 2 * prm.gravity * std::max(0.0, top_z));
+  settings.speed_limit = std::max(1.0, 4 * fall_speed);
+  return settings;
+}
+
+// The one stepping loop of the DEM packer, for pouring and relaxing alike: steps up to max_steps;
+// before each step `before_step(s)` may insert spheres and returns whether insertion is complete; once
+// it is, the bed counts as settled when the kinetic energy per sphere and the largest speed stay below
+// the scene's thresholds for dem.settle_hold_time. A hold may only start at or after `hold_from` [s]
+// of stepper time. Progress is reported against `progress_total` [s] of physical time.
+template <class BeforeStep>
+bool step_until_settled(Stepper<HertzHistory>& stepper, const DemParameters& prm, std::int64_t max_steps,
+                        double hold_from, double progress_total, const Progress& progress,
+                        BeforeStep before_step) {
+  const double dt = stepper.settings().dt;
+  const std::int64_t check_steps = std::max<std::int64_t>(1, std::llround(prm.settle_hold_time / dt / 20));
+  const std::int64_t progress_steps = 1000;
+  double hold_start = -1.0;
+  for (std::int64_t s = 0; s < max_steps; ++s) {
+    const bool insertion_done = before_step(s);
+    stepper.step();
+    if (insertion_done && (s + 1) % check_steps == 0 && stepper.time() >= hold_from - 0.5 * dt) {
+      const double ke = stepper.kinetic_energy() / std::max(1, stepper.size());
+      const double vmax = stepper.max_speed();
+      if (ke < prm.settle_kinetic_energy && vmax < prm.settle_max_velocity) {
+        if (hold_start < 0) hold_start = stepper.time();
+        if (stepper.time() - hold_start >= prm.settle_hold_time - 0.5 * dt) return true;
+      } else {
+        hold_start = -1.0;
+      }
+    }
+    if (progress && (s + 1) % progress_steps == 0)
+      progress(std::llround(stepper.time() * 1e6), std::llround(progress_total * 1e6));
+  }
+  return false;
+}
+
+// Guard warnings, final packing and the statistics every DEM run reports.
+void finish(Stepper<HertzHistory>& stepper, std::chrono::steady_clock::time_point wall_clock_start,
+            DemResult& result) {
+  DemStats& st = result.stats;
+  const dem::StepperSettings& settings = stepper.settings();
+  if (stepper.capped_contacts() > 0)
+    st.warnings.push_back("overlap capped at " + fmt(settings.overlap_cap) + " R* in " +
+                          std::to_string(stepper.capped_contacts()) + " contact-steps (largest overlap " +
+                          fmt(stepper.max_overlap_rel()) + " of the diameter)");
+  if (stepper.speed_limited() > 0)
+    st.warnings.push_back("speed clamped to " + fmt(settings.speed_limit) + " m/s in " +
+                          std::to_string(stepper.speed_limited()) + " sphere-steps");
+
+  stepper.compute_forces();  // final overlaps
+  const auto& p = stepper.particles();
+  result.packing.centres = p.position.leftCols(p.count);
+  result.packing.radii = p.radius.head(p.count);
+  st.inserted = p.count;
+  st.steps = stepper.steps();
+  st.physical_time_s = stepper.time();
+  st.max_overlap_rel = stepper.max_overlap_rel();
+  st.final_max_overlap_rel = stepper.current_max_overlap_rel();
+  st.final_kinetic_energy = stepper.kinetic_energy();
+  st.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_clock_start).count();
+  st.per_particle_step_s = stepper.particle_steps() > 0 ? st.pack_s / stepper.particle_steps() : 0.0;
+}
+
 }  // namespace
 
 DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress) {
@@ -60,12 +144,7 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   const double r_min = *std::min_element(radii.begin(), radii.end());
   const double r_max = *std::max_element(radii.begin(), radii.end());
 
-  // Time step.
-  st.rayleigh_time_s = dem::rayleigh_time(r_min, scene.particle_material);
-  st.dt_s = prm.dt > 0 ? prm.dt : prm.rayleigh_fraction * st.rayleigh_time_s;
-  if (st.dt_s > 0.2 * st.rayleigh_time_s)
-    st.warnings.push_back("dt = " + fmt(st.dt_s) + " s is " + fmt(st.dt_s / st.rayleigh_time_s) +
-                          " of the Rayleigh time (above 0.2: contacts may be under-resolved)");
+  choose_time_step(scene, r_min, st);
 
   // Insertion slab.
   double bed_height = 0.0;
@@ -74,14 +153,7 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   dem::InsertionSlab slab = dem::insertion_slab(scene, radii, &bed_height);
 
   // Stepper.
-  dem::StepperSettings settings;
-  settings.dt = st.dt_s;
-  settings.gravity = Vec3(0, 0, -prm.gravity);
-  // 0.1 d: on the 45 mm bench 0.05-0.25 d were within 10 % of each other, 0.1 d the cheapest.
-  settings.skin = prm.skin > 0 ? prm.skin : 0.1 * 2 * r_min;
-  settings.threads = threads;
-  const double fall_speed = std::sqrt(prm.initial_velocity * prm.initial_velocity + 2 * prm.gravity * slab.z_max);
-  settings.speed_limit = std::max(1.0, 4 * fall_speed);
+  const dem::StepperSettings settings = stepper_settings(scene, st.dt_s, r_min, slab.z_max, threads);
   const auto pp = dem::hertz_history_params(scene.particle_material, scene.particle_material, scene.particle_particle);
   const auto pw = dem::hertz_history_params(scene.particle_material, scene.wall_material, scene.particle_wall);
   Stepper<HertzHistory> stepper(walls, pp, pw, settings, static_cast<int>(radii.size()));
@@ -130,10 +202,7 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   bool insertion_done = !rain;
 
   const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / st.dt_s));
-  const std::int64_t check_steps = std::max<std::int64_t>(1, std::llround(prm.settle_hold_time / st.dt_s / 20));
-  const std::int64_t progress_steps = 1000;
-  double hold_start = -1.0;
-  for (std::int64_t s = 0; s < max_steps; ++s) {
+  st.settled = step_until_settled(stepper, prm, max_steps, 0.0, prm.max_time, progress, [&](std::int64_t s) {
     if (!insertion_done && s % batch_steps == 0) {
       const double target = prm.insertion_rate * (batches + 1) * batch_steps * st.dt_s;
       const std::size_t want = std::min(radii.size(), static_cast<std::size_t>(std::ceil(target)));
@@ -141,23 +210,8 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
       ++batches;
       insertion_done = next == radii.size();
     }
-    stepper.step();
-    if (insertion_done && (s + 1) % check_steps == 0) {
-      const double ke = stepper.kinetic_energy() / std::max(1, stepper.size());
-      const double vmax = stepper.max_speed();
-      if (ke < prm.settle_kinetic_energy && vmax < prm.settle_max_velocity) {
-        if (hold_start < 0) hold_start = stepper.time();
-        if (stepper.time() - hold_start >= prm.settle_hold_time - 0.5 * st.dt_s) {
-          st.settled = true;
-          break;
-        }
-      } else {
-        hold_start = -1.0;
-      }
-    }
-    if (progress && (s + 1) % progress_steps == 0)
-      progress(std::llround(stepper.time() * 1e6), std::llround(prm.max_time * 1e6));
-  }
+    return insertion_done;
+  });
 
   if (next < radii.size() && rain)
     st.warnings.push_back("rain insertion placed " + std::to_string(next) + " of " + std::to_string(radii.size()) +
@@ -167,27 +221,45 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
     st.warnings.push_back("not settled within dem.max_time = " + fmt(prm.max_time) + " s (kinetic energy per sphere " +
                           fmt(stepper.kinetic_energy() / std::max(1, stepper.size())) + " J, max speed " +
                           fmt(stepper.max_speed()) + " m/s)");
-  if (stepper.capped_contacts() > 0)
-    st.warnings.push_back("overlap capped at " + fmt(settings.overlap_cap) + " R* in " +
-                          std::to_string(stepper.capped_contacts()) + " contact-steps (largest overlap " +
-                          fmt(stepper.max_overlap_rel()) + " of the diameter)");
-  if (stepper.speed_limited() > 0)
-    st.warnings.push_back("speed clamped to " + fmt(settings.speed_limit) + " m/s in " +
-                          std::to_string(stepper.speed_limited()) + " sphere-steps");
-
-  stepper.compute_forces();  // final overlaps
-  const auto& p = stepper.particles();
-  result.packing.centres = p.position.leftCols(p.count);
-  result.packing.radii = p.radius.head(p.count);
-  st.inserted = p.count;
-  st.steps = stepper.steps();
-  st.physical_time_s = stepper.time();
-  st.max_overlap_rel = stepper.max_overlap_rel();
-  st.final_max_overlap_rel = stepper.current_max_overlap_rel();
-  st.final_kinetic_energy = stepper.kinetic_energy();
-  st.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_clock_start).count();
-  st.per_particle_step_s = stepper.particle_steps() > 0 ? st.pack_s / stepper.particle_steps() : 0.0;
+  finish(stepper, wall_clock_start, result);
   if (progress) progress(std::llround(prm.max_time * 1e6), std::llround(prm.max_time * 1e6));
+  return result;
+}
+
+DemResult dem_relax(const Scene& scene, const Packing& initial, double relax_time, int threads,
+                    const Progress& progress) {
+  const auto wall_clock_start = std::chrono::steady_clock::now();
+  if (!(relax_time >= 0) || !std::isfinite(relax_time))
+    throw InputError("dem.relax_time", "must be a finite time >= 0 s");
+  const std::vector<double> radii(initial.radii.data(), initial.radii.data() + initial.radii.size());
+  check_inputs(scene, radii, threads);
+  const DemParameters& prm = scene.dem;
+  DemResult result;
+  DemStats& st = result.stats;
+  st.requested = static_cast<std::int64_t>(radii.size());
+
+  const double r_min = *std::min_element(radii.begin(), radii.end());
+  choose_time_step(scene, r_min, st);
+  const double top_z = initial.centres.row(2).maxCoeff();
+  const dem::StepperSettings settings = stepper_settings(scene, st.dt_s, r_min, top_z, threads);
+  const auto pp = dem::hertz_history_params(scene.particle_material, scene.particle_material, scene.particle_particle);
+  const auto pw = dem::hertz_history_params(scene.particle_material, scene.wall_material, scene.particle_wall);
+  Stepper<HertzHistory> stepper(build_walls(scene), pp, pw, settings, static_cast<int>(radii.size()));
+  for (int i = 0; i < static_cast<int>(initial.size()); ++i)
+    stepper.add(initial.centres.col(i), Vec3::Zero(), radii[i], scene.particle_material.density);
+
+  // A bed released at rest has no kinetic energy at t = 0, so the settle criterion would be met at
+  // once; a hold may only start after settle_hold_time, i.e. the earliest stop is 2 x settle_hold_time.
+  const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(relax_time / st.dt_s - 1e-9));
+  const double hold_from = std::min(relax_time, prm.settle_hold_time);
+  st.settled = step_until_settled(stepper, prm, max_steps, hold_from, relax_time, progress,
+                                  [](std::int64_t) { return true; });
+  if (!st.settled && max_steps > 0)
+    st.warnings.push_back("not settled within dem.relax_time = " + fmt(relax_time) +
+                          " s (kinetic energy per sphere " + fmt(stepper.kinetic_energy() / std::max(1, stepper.size())) +
+                          " J, max speed " + fmt(stepper.max_speed()) + " m/s)");
+  finish(stepper, wall_clock_start, result);
+  if (progress) progress(std::llround(relax_time * 1e6), std::llround(relax_time * 1e6));
   return result;
 }
 

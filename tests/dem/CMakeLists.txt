@@ -1,1 +1,1 @@
-packbed_add_test_suite(tests_dem packbed::dem)
+packbed_add_test_suite(tests_dem packbed::dem packbed::drop)
