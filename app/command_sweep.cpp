@@ -271,7 +271,7 @@ void add_sweep_command(CLI::App& app) {
   preset->excludes(scene);
   sweep->add_option("--inserts", o->inserts, "insert counts: a range 0..7, a list 0,3,6, or both");
   sweep->add_option("--plates", o->plates, "plate counts: a range or a list, e.g. 0,4,8,16");
-  sweep->add_option("--method", o->methods, "drop, dem or drop,dem (default drop)");
+  sweep->add_option("--method", o->methods, "drop, dem, drop+dem or a comma list (default drop)");
   sweep->add_option("--particles", s.particles, "number of particles per design");
   sweep->add_option("--seed", s.seed, "random seed (the same for every design)");
   sweep->add_option("--container-diameter", s.container_diameter, "container inner diameter [m]");

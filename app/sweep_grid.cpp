@@ -42,9 +42,10 @@ std::vector<std::string> parse_method_list(const std::string& text, const std::s
   std::vector<std::string> methods;
   std::stringstream in(text);
   std::string item;
-  if (text.empty() || text.back() == ',') throw InputError(key, "give drop, dem or drop,dem");
+  if (text.empty() || text.back() == ',') throw InputError(key, "give drop, dem, drop+dem or a comma list of them");
   while (std::getline(in, item, ',')) {
-    if (item != "drop" && item != "dem") throw InputError(key, "unknown method '" + item + "' (valid: drop, dem)");
+    if (item != "drop" && item != "dem" && item != "drop+dem")
+      throw InputError(key, "unknown method '" + item + "' (valid: drop, dem, drop+dem)");
     if (std::find(methods.begin(), methods.end(), item) != methods.end())
       throw InputError(key, "method '" + item + "' given twice");
     methods.push_back(item);

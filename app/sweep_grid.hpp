@@ -11,7 +11,7 @@ namespace packbed {
 // Bad text is an InputError on `key`.
 std::vector<int> parse_count_set(const std::string& text, const std::string& key);
 
-// Comma list of drop / dem, no duplicates (order kept); InputError on `key`.
+// Comma list of drop / dem / drop+dem, no duplicates (order kept); InputError on `key`.
 std::vector<std::string> parse_method_list(const std::string& text, const std::string& key);
 
 struct SweepJob {
