@@ -2,7 +2,15 @@
 // (containment, overlaps, potential energy, identity at zero time, determinism).
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
 
 #include "core/input_error.hpp"
 #include "geometry/wall_set.hpp"
@@ -101,4 +109,32 @@ TEST_CASE("dem_relax is deterministic for a given thread count", "[regression]")
     CHECK(a.stats.steps == b.stats.steps);
     CHECK(a.packing.centres == b.packing.centres);
   }
+}
+
+TEST_CASE("packbed --method drop+dem writes a report with the drop and the dem statistics", "[regression]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("packbed_drop_dem_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // small_b with a very short relaxation: this checks the plumbing, not the physics.
+  std::ifstream in(std::string(PACKBED_SOURCE_DIR) + "/data/scenes/small_b.toml");
+  std::stringstream scene_text;
+  scene_text << in.rdbuf();
+  std::ofstream(dir / "scene.toml") << scene_text.str() << "\n[dem]\nrelax_time = 0.002\n";
+  const fs::path out = dir / "run";
+  const std::string command = std::string("'") + PACKBED_BINARY + "' --method drop+dem --threads 1 --scene '" +
+                              (dir / "scene.toml").string() + "' --out '" + out.string() + "' > '" +
+                              (dir / "log.txt").string() + "' 2>&1";
+  REQUIRE(std::system(command.c_str()) == 0);
+  std::ifstream report_file(out / "report.json");
+  REQUIRE(report_file.good());
+  const nlohmann::json report = nlohmann::json::parse(report_file);
+  CHECK(report["method"] == "drop+dem");
+  CHECK(report["particles"] == 1500);
+  REQUIRE(report.contains("drop+dem"));
+  CHECK(report["drop+dem"]["drop"]["placed"] == 1500);
+  CHECK(report["drop+dem"]["dem"]["relax_time_s"] == 0.002);
+  CHECK(report["drop+dem"]["dem"]["physical_time_s"].get<double>() == Approx(0.002).margin(1e-5));
+  CHECK(report["scene"]["dem"]["relax_time"] == 0.002);
+  fs::remove_all(dir);
 }
