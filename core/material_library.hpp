@@ -1,5 +1,5 @@
 #pragma once
-// The named material sets of the paper (../shared/reference/materials.csv): elastic constants for
+// The named material sets of the paper (data/reference/materials.csv): elastic constants for
 // particles and walls plus the contact friction and restitution calibrated with them.
 #include <optional>
 #include <string>

@@ -26,22 +26,18 @@ std::string error_key(const Scene& s, std::string* message = nullptr) {
 }  // namespace
 
 TEST_CASE("equidistant rule reproduces the gap/d column of the published insert table", "[unit]") {
-  // D_over_d of ../shared/reference/inserts_volumeless.csv (n = 0..7), read from the file when it is
-  // present (the table is outside the repository), else these copies of it.
-  std::vector<double> published = {40, 13.33, 8, 5.71, 4.44, 3.64, 3.08, 2.67};
-  std::ifstream csv(std::string(PACKBED_SOURCE_DIR) + "/../shared/reference/inserts_volumeless.csv");
-  if (csv) {
-    published.clear();
-    std::string line;
-    std::getline(csv, line);  // header
-    while (std::getline(csv, line)) {
-      std::istringstream row(line);
-      std::string inserts, d_over_d;
-      std::getline(row, inserts, ',');
-      std::getline(row, d_over_d, ',');
-      REQUIRE(std::stoi(inserts) == static_cast<int>(published.size()));
-      published.push_back(std::stod(d_over_d));
-    }
+  std::vector<double> published;  // D_over_d of data/reference/inserts_volumeless.csv, n = 0..7
+  std::ifstream csv(std::string(PACKBED_SOURCE_DIR) + "/data/reference/inserts_volumeless.csv");
+  REQUIRE(csv.good());
+  std::string line;
+  std::getline(csv, line);  // header
+  while (std::getline(csv, line)) {
+    std::istringstream row(line);
+    std::string inserts, d_over_d;
+    std::getline(row, inserts, ',');
+    std::getline(row, d_over_d, ',');
+    REQUIRE(std::stoi(inserts) == static_cast<int>(published.size()));
+    published.push_back(std::stod(d_over_d));
   }
   REQUIRE(published.size() == 8);
   for (int n = 0; n < 8; ++n) {

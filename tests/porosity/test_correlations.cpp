@@ -1,4 +1,4 @@
-// Correlations against the values tabulated in shared/reference/validation_22mm.csv.
+// Correlations against the values tabulated in data/reference/validation_22mm.csv.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -20,7 +20,7 @@ double eps_inf_from_header(const std::string& h) {
 }  // namespace
 
 TEST_CASE("Jeschar, Sonntag and De Klerk reproduce the 22 mm validation table", "[regression]") {
-  std::ifstream in(std::string(PACKBED_SOURCE_DIR) + "/../shared/reference/validation_22mm.csv");
+  std::ifstream in(std::string(PACKBED_SOURCE_DIR) + "/data/reference/validation_22mm.csv");
   REQUIRE(in.good());
   std::string line;
   std::getline(in, line);
