@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Reproduces the paper's 22 mm validation table and systems a-c (0-7 volume-less inserts) with packbed,
-# side by side with the published values in shared/reference/.
+# side by side with the published values in data/reference/.
 #
 #   bench/paper/reproduce.sh [--methods drop|dem|drop,dem] [--build DIR] [--out DIR] [--reference DIR]
 #                            [--particles N] [--only validation|systems] [--dod 3.5,4.2]
@@ -17,7 +17,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build="$root/build"
 out="$here/results"
-reference="$root/../shared/reference"
+reference="$root/data/reference"
 methods=drop
 particles=""
 only=all
@@ -110,7 +110,7 @@ systems_table() {
   {
     echo "## Systems a-c: 0-7 volume-less inserts in the 120 mm cylinder (methods: $methods)"
     echo
-    echo "Bulk porosity, mean ± std over the five 30 mm windows; paper = LIGGGHTS values of shared/reference/inserts_volumeless.csv."
+    echo "Bulk porosity, mean ± std over the five 30 mm windows; paper = LIGGGHTS values of data/reference/inserts_volumeless.csv."
     for sys in a b c; do
       echo
       echo "### System $sys"
