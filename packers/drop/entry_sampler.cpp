@@ -17,7 +17,7 @@ bool EntrySampler::deflect_off_walls(double r, double& x, double& y) const {
       if (std::holds_alternative<Floor>(w)) continue;
       const WallPoint p = closest_point(w, Vec3(x, y, z));
       if (p.distance >= r) continue;
-      const double push = (r - p.distance) * (1 + 1e-6);
+      const double push = r - p.distance + 1e-3 * r;  // a hair clear: no grazing wall contact on the way down
       x += push * p.normal.x();
       y += push * p.normal.y();
       moved = true;
