@@ -60,4 +60,13 @@ inline packbed::Packing rsa_packing(const packbed::Scene& scene, double r, doubl
   return pk;
 }
 
+// Equal spheres of radius r at the given centres.
+inline packbed::Packing packing_of(const std::vector<packbed::Vec3>& xs, double r) {
+  packbed::Packing p;
+  p.centres.resize(3, static_cast<Eigen::Index>(xs.size()));
+  for (std::size_t i = 0; i < xs.size(); ++i) p.centres.col(static_cast<Eigen::Index>(i)) = xs[i];
+  p.radii = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(xs.size()), r);
+  return p;
+}
+
 }  // namespace porosity_fixtures

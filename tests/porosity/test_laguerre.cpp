@@ -5,21 +5,11 @@
 #include <cmath>
 
 #include "porosity/laguerre.hpp"
+#include "porosity_fixtures.hpp"
 
 using namespace packbed;
 using namespace packbed::porosity;
-
-namespace {
-
-Packing packing_of(const std::vector<Vec3>& xs, double r) {
-  Packing p;
-  p.centres.resize(3, static_cast<Eigen::Index>(xs.size()));
-  for (std::size_t i = 0; i < xs.size(); ++i) p.centres.col(static_cast<Eigen::Index>(i)) = xs[i];
-  p.radii = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(xs.size()), r);
-  return p;
-}
-
-}  // namespace
+using porosity_fixtures::packing_of;
 
 TEST_CASE("Laguerre cells of FCC and simple cubic lattices", "[physics]") {
   // FCC, d = 1, cube edge sqrt 2, 4 x 4 x 4 cells; the domain is the lattice's box.

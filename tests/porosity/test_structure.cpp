@@ -9,16 +9,10 @@
 
 using namespace packbed;
 using namespace packbed::porosity;
+using porosity_fixtures::packing_of;
 
 namespace {
 
-Packing packing_of(const std::vector<Vec3>& xs, double r) {
-  Packing p;
-  p.centres.resize(3, static_cast<Eigen::Index>(xs.size()));
-  for (std::size_t i = 0; i < xs.size(); ++i) p.centres.col(static_cast<Eigen::Index>(i)) = xs[i];
-  p.radii = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(xs.size()), r);
-  return p;
-}
 
 std::vector<std::int32_t> all_ids(const Packing& p) {
   std::vector<std::int32_t> ids;
