@@ -13,7 +13,6 @@ using porosity_fixtures::packing_of;
 
 namespace {
 
-
 std::vector<std::int32_t> all_ids(const Packing& p) {
   std::vector<std::int32_t> ids;
   for (std::int32_t i = 0; i < static_cast<std::int32_t>(p.size()); ++i) ids.push_back(i);
