@@ -32,6 +32,30 @@ double arc_integral(double rho, double c, const Vec3& centre, double r, double a
   return rho * s * (b - a);
 }
 
+// Spheres (of `ids`, or all when empty) that reach into z_min..z_max, sorted by distance of their
+// centre from the axis, so each radius visits only those that can reach it; and their largest radius.
+struct AxisSortedSpheres {
+  std::vector<std::pair<double, std::int32_t>> by_c;
+  double r_max = 0.0;
+};
+
+AxisSortedSpheres spheres_by_axis_distance(const Packing& packing, const std::vector<std::int32_t>& ids,
+                                           double z_min, double z_max) {
+  AxisSortedSpheres out;
+  const auto consider = [&](std::int32_t i) {
+    const double z = packing.centres(2, i), r = packing.radii[i];
+    if (z + r <= z_min || z - r >= z_max) return;
+    out.by_c.push_back({std::hypot(packing.centres(0, i), packing.centres(1, i)), i});
+    out.r_max = std::max(out.r_max, r);
+  };
+  if (ids.empty())
+    for (std::int32_t i = 0; i < static_cast<std::int32_t>(packing.size()); ++i) consider(i);
+  else
+    for (std::int32_t i : ids) consider(i);
+  std::sort(out.by_c.begin(), out.by_c.end());
+  return out;
+}
+
 }  // namespace
 
 double sphere_area_on_cylinder(const Vec3& centre, double r, double rho, double z_min, double z_max) {
@@ -78,20 +102,9 @@ double wall_fraction_on_circle(const Scene& scene, double rho) {
 std::vector<ProfilePoint> surface_profile(const Packing& packing, const std::vector<std::int32_t>& ids_in,
                                           const Scene& scene, double z_min, double z_max, double spacing) {
   const double R = outer_face_radius(scene);
-  std::vector<std::int32_t> ids = ids_in;
-  if (ids.empty())
-    for (std::int32_t i = 0; i < static_cast<std::int32_t>(packing.size()); ++i) ids.push_back(i);
-  // Spheres sorted by distance from the axis, so each radius visits only those that can reach it.
-  std::vector<std::pair<double, std::int32_t>> by_c;
-  by_c.reserve(ids.size());
-  double r_max = 0.0;
-  for (std::int32_t i : ids) {
-    const double z = packing.centres(2, i), r = packing.radii[i];
-    if (z + r <= z_min || z - r >= z_max) continue;
-    by_c.push_back({std::hypot(packing.centres(0, i), packing.centres(1, i)), i});
-    r_max = std::max(r_max, r);
-  }
-  std::sort(by_c.begin(), by_c.end());
+  const AxisSortedSpheres sorted = spheres_by_axis_distance(packing, ids_in, z_min, z_max);
+  const auto& by_c = sorted.by_c;
+  const double r_max = sorted.r_max;
   std::vector<ProfilePoint> points;
   for (int k = 0;; ++k) {
     const double s = k * spacing, rho = R - s;
@@ -133,18 +146,9 @@ std::vector<ProfilePoint> surface_profile(const Packing& packing, const std::vec
 std::vector<ProfilePoint> shell_profile(const Packing& packing, const std::vector<std::int32_t>& ids_in,
                                         const std::vector<RegionCell>& cells, double R, double z_min, double z_max,
                                         double spacing) {
-  std::vector<std::int32_t> ids = ids_in;
-  if (ids.empty())
-    for (std::int32_t i = 0; i < static_cast<std::int32_t>(packing.size()); ++i) ids.push_back(i);
-  std::vector<std::pair<double, std::int32_t>> by_c;
-  double r_max = 0.0;
-  for (std::int32_t i : ids) {
-    const double z = packing.centres(2, i), r = packing.radii[i];
-    if (z + r <= z_min || z - r >= z_max) continue;
-    by_c.push_back({std::hypot(packing.centres(0, i), packing.centres(1, i)), i});
-    r_max = std::max(r_max, r);
-  }
-  std::sort(by_c.begin(), by_c.end());
+  const AxisSortedSpheres sorted = spheres_by_axis_distance(packing, ids_in, z_min, z_max);
+  const auto& by_c = sorted.by_c;
+  const double r_max = sorted.r_max;
   std::vector<CrossSection> sections;
   for (const RegionCell& c : cells) sections.push_back(cell_section(c));
   const int n = std::max(1, static_cast<int>(std::ceil(R / spacing - 1e-9)));
