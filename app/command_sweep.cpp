@@ -192,8 +192,9 @@ void run_sweep(const SweepOptions& o) {
             << " worker" << (workers == 1 ? "" : "s") << ", " << resumed << " resumed from " << designs.string()
             << "\n";
 
-  const Progress progress = make_progress_bar("sweep", 1);
+  // A terminal gets the bar; a log gets the one line per design written below.
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  const Progress progress = terminal ? make_progress_bar("sweep", 1) : Progress{};
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex log;
   auto work = [&] {
@@ -226,7 +227,7 @@ void run_sweep(const SweepOptions& o) {
         std::cerr << "packbed: sweep: " << finished << "/" << pending.size() << " " << job.key
                   << (r.ok ? " porosity " + std::to_string(r.porosity_mean) : " not packed: " + r.error) << "\n";
       }
-      progress(static_cast<std::int64_t>(finished), static_cast<std::int64_t>(pending.size()));
+      if (progress) progress(static_cast<std::int64_t>(finished), static_cast<std::int64_t>(pending.size()));
     }
   };
   std::vector<std::thread> pool;

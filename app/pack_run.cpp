@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <iomanip>
+#include <iostream>
 #include <thread>
 
 #include "core/input_error.hpp"
@@ -83,6 +84,19 @@ PackRun pack_and_analyse(const Scene& scene, const std::string& method, int thre
   return run;
 }
 
+std::vector<std::string> notes_for_method(const std::vector<std::string>& notes, const std::string& method) {
+  if (method != "drop") return notes;
+  std::vector<std::string> kept;
+  for (const std::string& note : notes)
+    if (note.rfind("dem", 0) != 0) kept.push_back(note);
+  return kept;
+}
+
+void print_scene_notes(const Scene& scene, const std::string& method) {
+  for (const std::string& a : notes_for_method(scene.assumptions, method)) std::cerr << "packbed: assumed: " << a << "\n";
+  for (const std::string& w : notes_for_method(scene.warnings, method)) std::cerr << "packbed: warning: " << w << "\n";
+}
+
 nlohmann::json report_json(const PackRun& run) {
   nlohmann::json report = to_json(run.analysis);
   report["packbed_version"] = PACKBED_VERSION;
@@ -95,7 +109,8 @@ nlohmann::json report_json(const PackRun& run) {
     report["timing"]["per_particle_step_s"] = run.method_report["per_particle_step_s"];
   if (!run.method_report.is_null()) report[run.method] = run.method_report;
   report["scene"] = to_json(run.scene);
-  report["assumptions"] = run.scene.assumptions;
+  report["assumptions"] = notes_for_method(run.scene.assumptions, run.method);
+  report["warnings"] = notes_for_method(run.scene.warnings, run.method);
   return report;
 }
 

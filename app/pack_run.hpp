@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "core/output_dir.hpp"
 #include "core/packing.hpp"
@@ -26,6 +27,13 @@ struct PackRun {
 
 PackRun pack_and_analyse(const Scene& scene, const std::string& method, int threads,
                          const Progress& progress);
+
+// The scene's assumptions or warnings that concern `method`: resolution also settles the DEM time
+// step and insertion region, which a drop run never uses (those notes start with "dem").
+std::vector<std::string> notes_for_method(const std::vector<std::string>& notes, const std::string& method);
+
+// Prints the scene's assumptions and warnings for `method` on stderr, one "packbed: ..." line each.
+void print_scene_notes(const Scene& scene, const std::string& method);
 
 nlohmann::json report_json(const PackRun& run);
 void print_summary(std::ostream& out, const PackRun& run);

@@ -13,13 +13,24 @@ Progress make_progress_bar(const std::string& label, std::int64_t min_total) {
     std::mutex mutex;
     std::chrono::steady_clock::time_point last{};
     bool drawn = false, finished = false;
+    int logged_tenths = 0;  // without a terminal: the last 10 % step written as a line
   };
   auto state = std::make_shared<State>();
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   return [state, label, min_total, terminal](std::int64_t done, std::int64_t total) {
-    if (!terminal || total < min_total) return;
+    if (total < min_total) return;
     std::lock_guard<std::mutex> lock(state->mutex);
     if (state->finished) return;
+    if (!terminal) {
+      // A log file (a background run, CI) gets one line per 10 %, not carriage returns.
+      const int tenths = total > 0 ? static_cast<int>(10 * done / total) : 10;
+      if (tenths <= state->logged_tenths) return;
+      state->logged_tenths = tenths;
+      state->finished = tenths >= 10;
+      std::fprintf(stderr, "%s: %d%%\n", label.c_str(), 10 * tenths);
+      std::fflush(stderr);
+      return;
+    }
     const auto now = std::chrono::steady_clock::now();
     const bool complete = done >= total;
     if (!complete && state->drawn && now - state->last < std::chrono::milliseconds(200)) return;

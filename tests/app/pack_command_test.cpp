@@ -58,6 +58,12 @@ TEST_CASE("drop run writes the named files and report keys", "[regression]") {
   CHECK(sum / 3 == Approx(mean).epsilon(1e-12));
   CHECK(report["porosity"]["cells"].size() == 2);
   CHECK(report["drop"]["placed"] == 1500);
+  // Resolution settles a DEM time step for this scene (see `check`), which a drop run never uses.
+  const auto check = run_packbed("check --scene '" + small_scene + "'");
+  CHECK(check.err.find("assumed: dem.dt") != std::string::npos);
+  REQUIRE(report["assumptions"].is_array());
+  for (const auto& a : report["assumptions"]) CHECK(a.get<std::string>().rfind("dem", 0) != 0);
+  REQUIRE(report["warnings"].is_array());
 
   // What was written is a valid packing: inside the container, clear of the tube, no overlaps.
   const packbed::Packing p = packbed::read_packing((dir / "particles.csv").string());
