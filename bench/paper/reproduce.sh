@@ -3,9 +3,10 @@
 # side by side with the published values in data/reference/.
 #
 #   bench/paper/reproduce.sh [--methods drop|dem|drop,dem] [--build DIR] [--out DIR] [--reference DIR]
-#                            [--particles N] [--only validation|systems] [--dod 3.5,4.2]
+#                            [--particles N] [--only validation|systems] [--dod 3.5,4.2] [--threads N]
 #
 # --dod limits the 22 mm validation to those D/d values (the small beds, for dem).
+# --threads is passed to each validation run (default 0 = all cores).
 # --only tables rebuilds the Markdown tables from the CSVs already in --out, packing nothing.
 #
 # drop runs the full beds of the paper (40,000 spheres, 120 mm) in seconds. dem of 40,000 spheres takes
@@ -22,6 +23,7 @@ methods=drop
 particles=""
 only=all
 dods=""
+threads=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --methods) methods=$2; shift 2 ;;
@@ -31,7 +33,8 @@ while [[ $# -gt 0 ]]; do
     --particles) particles=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
     --dod) dods=",$2,"; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    --threads) threads=$2; shift 2 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "reproduce.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -63,7 +66,7 @@ validation() {
       local fill=(--fill-height 0.1)
       [[ -n "$particles" ]] && fill=(--particles "$particles")
       "$packbed" --method "$m" --preset a --inserts 0 --container-diameter 0.022 --particle-diameter "$d" \
-        --material polypropylene "${fill[@]}" --threads 0 --out "$dir" > "$dir.log" 2>&1 || {
+        --material polypropylene "${fill[@]}" --threads "$threads" --out "$dir" > "$dir.log" 2>&1 || {
         echo "$m,$dod,$d,,,,failed" >> "$csv"; continue; }
       awk -v m="$m" -v dod="$dod" -v d="$d" '
         /spheres packed in/ { n = $3; t = $(NF - 1) }
