@@ -65,6 +65,7 @@ dem::StepperSettings stepper_settings(const Scene& scene, double dt, double r_mi
   // 0.1 d: on the 45 mm bench 0.05-0.25 d were within 10 % of each other, 0.1 d the cheapest.
   settings.skin = prm.skin > 0 ? prm.skin : 0.1 * 2 * r_min;
   settings.threads = threads;
+  settings.sort_spatially = true;
   // Nothing should move faster than a fall from the highest sphere (plus the release speed).
   const double fall_speed = std::sqrt(prm.initial_velocity * prm.initial_velocity + 2 * prm.gravity * std::max(0.0, top_z));
   settings.speed_limit = std::max(1.0, 4 * fall_speed);
@@ -118,8 +119,13 @@ void finish(Stepper<HertzHistory>& stepper, std::chrono::steady_clock::time_poin
 
   stepper.compute_forces();  // final overlaps
   const auto& p = stepper.particles();
-  result.packing.centres = p.position.leftCols(p.count);
-  result.packing.radii = p.radius.head(p.count);
+  // In insertion order (the stepper keeps its slots in cell order).
+  result.packing.centres.resize(3, p.count);
+  result.packing.radii.resize(p.count);
+  for (int s = 0; s < p.count; ++s) {
+    result.packing.centres.col(stepper.ids()[s]) = p.position.col(s);
+    result.packing.radii[stepper.ids()[s]] = p.radius[s];
+  }
   st.inserted = p.count;
   st.steps = stepper.steps();
   st.physical_time_s = stepper.time();

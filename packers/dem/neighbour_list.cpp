@@ -122,6 +122,25 @@ void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, i
   assemble(n, counts, chunks, out);
 }
 
+std::vector<std::int32_t> spatial_order(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, int n,
+                                        double skin) {
+  const double r_max = n > 0 ? radius.head(n).maxCoeff() : 0.0;
+  Bins bins;
+  bins.build(x, n, 2 * r_max + skin);
+  return bins.sorted;
+}
+
+void incoming_pairs(const CompressedRows& pairs, CompressedRows& out) {
+  const int n = pairs.rows();
+  out.offsets.assign(n + 1, 0);
+  for (const std::int32_t j : pairs.partners) ++out.offsets[j + 1];
+  std::partial_sum(out.offsets.begin(), out.offsets.end(), out.offsets.begin());
+  out.partners.resize(pairs.partners.size());
+  std::vector<std::int32_t> fill(out.offsets.begin(), out.offsets.end() - 1);
+  for (std::int32_t k = 0; k < static_cast<std::int32_t>(pairs.partners.size()); ++k)
+    out.partners[fill[pairs.partners[k]]++] = k;
+}
+
 void build_pair_list_brute_force(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, int n,
                                  double skin, CompressedRows& out) {
   out.offsets.assign(1, 0);

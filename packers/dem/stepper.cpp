@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "geometry/wall.hpp"
 
@@ -18,11 +19,8 @@ Stepper<Model>::Stepper(WallSet walls, const Params& particle_particle, const Pa
   threads_ = std::max(1, settings.threads);
   tally_.reserve(threads_);
   p_.reserve(capacity);
+  id_.reserve(capacity);
   reference_position_.setZero(3, capacity);
-  if (threads_ > 1) {
-    thread_force_.assign(threads_, Eigen::Matrix3Xd::Zero(3, capacity));
-    thread_torque_.assign(threads_, Eigen::Matrix3Xd::Zero(3, capacity));
-  }
 }
 
 template <class Model>
@@ -40,23 +38,61 @@ int Stepper<Model>::add(const Vec3& x, const Vec3& v, double radius, double dens
   // Until the next force evaluation the newcomer feels gravity only; the others keep their forces.
   p_.force.col(i) = mass * settings_.gravity;
   p_.torque.col(i).setZero();
+  id_.push_back(i);
   needs_rebuild_ = true;
   return i;
 }
 
 template <class Model>
+void Stepper<Model>::reorder(const std::vector<std::int32_t>& old_slot) {
+  const int n = p_.count;
+  auto columns = [&](Eigen::Matrix3Xd& a) {
+    Eigen::Matrix3Xd moved(3, n);
+    for (int s = 0; s < n; ++s) moved.col(s) = a.col(old_slot[s]);
+    a.leftCols(n) = moved;
+  };
+  auto entries = [&](auto& a) {
+    std::decay_t<decltype(a)> moved(a);
+    for (int s = 0; s < n; ++s) moved[s] = a[old_slot[s]];
+    a = std::move(moved);
+  };
+  columns(p_.position);
+  columns(p_.velocity);
+  columns(p_.angular_velocity);
+  columns(p_.force);
+  columns(p_.torque);
+  entries(p_.radius);
+  entries(p_.mass);
+  entries(p_.inv_mass);
+  entries(p_.inv_inertia);
+  entries(id_);
+}
+
+template <class Model>
 void Stepper<Model>::rebuild() {
   const int n = p_.count;
+  std::vector<std::int32_t> old_slot;
+  if (settings_.sort_spatially) {
+    old_slot = spatial_order(p_.position, p_.radius, n, settings_.skin);
+    bool moved = false;
+    for (int s = 0; s < n && !moved; ++s) moved = old_slot[s] != s;
+    if (moved)
+      reorder(old_slot);
+    else
+      old_slot.clear();  // already in cell order (a settled bed): nothing to move
+  }
   CompressedRows pairs, wall_rows;
   build_pair_list(p_.position, p_.radius, n, settings_.skin, team_size(), pairs);
   build_wall_list(walls_, p_.position, p_.radius, n, settings_.skin, team_size(), wall_rows);
   std::vector<History> pair_history, wall_history;
-  carry_history(pairs_, pair_history_, pairs, pair_history);
-  carry_history(wall_rows_, wall_history_, wall_rows, wall_history);
+  carry_history(pairs_, pair_history_, pairs, pair_history, old_slot, true);
+  carry_history(wall_rows_, wall_history_, wall_rows, wall_history, old_slot, false);
   pairs_ = std::move(pairs);
   wall_rows_ = std::move(wall_rows);
   pair_history_ = std::move(pair_history);
   wall_history_ = std::move(wall_history);
+  incoming_pairs(pairs_, incoming_);
+  reaction_.resize(pairs_.partners.size());
   reference_position_.leftCols(n) = p_.position.leftCols(n);
   max_displacement2_ = 0.0;
   needs_rebuild_ = false;
@@ -65,11 +101,11 @@ void Stepper<Model>::rebuild() {
 
 template <class Model>
 void Stepper<Model>::compute_forces() {
-  evaluate_forces(0.0);
+  evaluate_forces(0.0, false);
 }
 
 template <class Model>
-void Stepper<Model>::evaluate_forces(double history_dt) {
+void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
   if (needs_rebuild_) rebuild();
   const int n = p_.count, nt = team_size();
   std::vector<ThreadTally>& tally = tally_;
@@ -84,22 +120,22 @@ void Stepper<Model>::evaluate_forces(double history_dt) {
   const Eigen::Matrix3Xd& w = p_.angular_velocity;
   const Eigen::VectorXd& r = p_.radius;
   const Eigen::VectorXd& m = p_.mass;
+  Eigen::Matrix3Xd& force = p_.force;
+  Eigen::Matrix3Xd& torque = p_.torque;
   const std::int32_t* pair_offsets = pairs_.offsets.data();
   const std::int32_t* partners = pairs_.partners.data();
   const std::int32_t* wall_offsets = wall_rows_.offsets.data();
   const std::int32_t* wall_ids = wall_rows_.partners.data();
+  const std::int32_t* incoming_offsets = incoming_.offsets.data();
+  const std::int32_t* incoming = incoming_.partners.data();
   History* pair_history = pair_history_.data();
   History* wall_history = wall_history_.data();
+  Reaction* reaction = reaction_.data();
 
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
-    const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    Eigen::Matrix3Xd& force = nt == 1 ? p_.force : thread_force_[t];
-    Eigen::Matrix3Xd& torque = nt == 1 ? p_.torque : thread_torque_[t];
-    force.leftCols(n).setZero();
-    torque.leftCols(n).setZero();
     ThreadTally s;
-    // Each thread writes only into its own buffer (own spheres and their partners alike).
+    // Own row and walls: the force on i from every contact i takes part in as the lower slot.
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
       const Vec3 xi = x.col(i), vi = v.col(i), wi = w.col(i);
@@ -113,11 +149,13 @@ void Stepper<Model>::evaluate_forces(double history_dt) {
         const double dist2 = d.squaredNorm();
         if (dist2 >= rsum * rsum) {
           pair_history[k].setZero();  // contact open: history dropped
+          reaction[k].force.setZero();
+          reaction[k].torque.setZero();
           continue;
         }
         const double dist = std::sqrt(dist2);
         ContactGeometry geo;
-        // Coincident centres (only in a forced huge-overlap case): push apart along +z, by id order.
+        // Coincident centres (only in a forced huge-overlap case): push apart along +z, by slot order.
         geo.normal = dist > 0 ? Vec3(d / dist) : Vec3(0, 0, 1);
         const double overlap = rsum - dist;
         geo.r_eff = ri * rj / rsum;
@@ -137,10 +175,10 @@ void Stepper<Model>::evaluate_forces(double history_dt) {
         const auto res = Model::evaluate(pp, geo, vi - v.col(j), ci * wi + cj * w.col(j),
                                          pair_history[k], history_dt);
         fi += res.force;
-        force.col(j) -= res.force;
         const Vec3 arm_free = geo.normal.cross(res.tangential);
         ti -= ci * arm_free;
-        torque.col(j) -= cj * arm_free;
+        reaction[k].force = -res.force;
+        reaction[k].torque = -cj * arm_free;
         ++s.pairs;
       }
       for (std::int32_t k = wall_offsets[i]; k < wall_offsets[i + 1]; ++k) {
@@ -168,34 +206,38 @@ void Stepper<Model>::evaluate_forces(double history_dt) {
         ti -= ci * geo.normal.cross(res.tangential);
         ++s.walls;
       }
-      force.col(i) += fi;
-      torque.col(i) += ti;
+      force.col(i) = fi;
+      torque.col(i) = ti;
     }
-    tally[t] = s;
-    if (nt > 1) {
-      // Sum the buffers in thread order: reproducible for a given thread count.
-#pragma omp for schedule(static) nowait  // the end of the region is the barrier
-      for (int i = 0; i < n; ++i) {
-        Vec3 f = thread_force_[0].col(i), tq = thread_torque_[0].col(i);
-        for (int u = 1; u < team; ++u) {
-          f += thread_force_[u].col(i);
-          tq += thread_torque_[u].col(i);
-        }
-        p_.force.col(i) = f;
-        p_.torque.col(i) = tq;
+    // (barrier above: every reaction is stored) The reactions on j from the rows of lower slots, in
+    // list order, then the second half kick while the sphere's data are still in cache.
+#pragma omp for schedule(static) nowait
+    for (int j = 0; j < n; ++j) {
+      Vec3 f = force.col(j), tq = torque.col(j);
+      for (std::int32_t e = incoming_offsets[j]; e < incoming_offsets[j + 1]; ++e) {
+        f += reaction[incoming[e]].force;
+        tq += reaction[incoming[e]].torque;
       }
+      force.col(j) = f;
+      torque.col(j) = tq;
+      if (then_kick) half_kick(j, s);
     }
+    tally[omp_get_thread_num()] = s;
   }
   current_max_overlap_rel_ = 0.0;
   touching_pairs_ = touching_walls_ = 0;
+  int first_bad = -1;
   for (const ThreadTally& s : tally) {
     current_max_overlap_rel_ = std::max(current_max_overlap_rel_, s.max_overlap_rel);
     capped_contacts_ += s.capped;
+    speed_limited_ += s.limited;
     touching_pairs_ += s.pairs;
     touching_walls_ += s.walls;
+    if (first_bad < 0) first_bad = s.first_bad;  // thread order = slot order: the lowest bad slot
   }
   max_overlap_rel_ = std::max(max_overlap_rel_, current_max_overlap_rel_);
   forces_valid_ = true;
+  if (first_bad >= 0) report_non_finite(first_bad);
 }
 
 template <class Model>
@@ -222,51 +264,34 @@ void Stepper<Model>::kick_drift() {
 }
 
 template <class Model>
-void Stepper<Model>::kick() {
-  const int n = p_.count, nt = team_size();
+void Stepper<Model>::half_kick(int i, ThreadTally& s) {
   const double half = 0.5 * settings_.dt, vmax = settings_.speed_limit;
-  const bool limit_speed = std::isfinite(vmax);
-  std::vector<ThreadTally>& tally = tally_;
-  tally.assign(nt, ThreadTally{});
-#pragma omp parallel num_threads(nt) if (nt > 1)
-  {
-    ThreadTally s;
-#pragma omp for schedule(static) nowait
-    for (int i = 0; i < n; ++i) {
-      p_.velocity.col(i) += (half * p_.inv_mass[i]) * p_.force.col(i);
-      p_.angular_velocity.col(i) += (half * p_.inv_inertia[i]) * p_.torque.col(i);
-      const double probe = p_.position.col(i).sum() + p_.velocity.col(i).sum() + p_.angular_velocity.col(i).sum();
-      if (!std::isfinite(probe) && s.first_bad < 0) s.first_bad = i;
-      if (limit_speed) {
-        const double speed2 = p_.velocity.col(i).squaredNorm();
-        if (speed2 > vmax * vmax) {
-          p_.velocity.col(i) *= vmax / std::sqrt(speed2);
-          ++s.limited;
-        }
-      }
-    }
-    tally[omp_get_thread_num()] = s;
+  p_.velocity.col(i) += (half * p_.inv_mass[i]) * p_.force.col(i);
+  p_.angular_velocity.col(i) += (half * p_.inv_inertia[i]) * p_.torque.col(i);
+  const double probe = p_.position.col(i).sum() + p_.velocity.col(i).sum() + p_.angular_velocity.col(i).sum();
+  if (!std::isfinite(probe) && s.first_bad < 0) s.first_bad = i;
+  const double speed2 = p_.velocity.col(i).squaredNorm();
+  if (speed2 > vmax * vmax) {  // never true for an infinite limit
+    p_.velocity.col(i) *= vmax / std::sqrt(speed2);
+    ++s.limited;
   }
-  for (const ThreadTally& s : tally) {
-    speed_limited_ += s.limited;
-    if (s.first_bad >= 0) {
-      const int i = s.first_bad;
-      std::ostringstream msg;
-      msg << "DEM: non-finite state of particle " << i << " at step " << steps_ + 1 << " (t = " << time_
-          << " s): x = (" << p_.position.col(i).transpose() << "), v = (" << p_.velocity.col(i).transpose()
-          << "), radius = " << p_.radius[i] << "; the time step may be too large for the material";
-      throw std::runtime_error(msg.str());
-    }
-  }
+}
+
+template <class Model>
+void Stepper<Model>::report_non_finite(int i) const {
+  std::ostringstream msg;
+  msg << "DEM: non-finite state of particle " << id_[i] << " at step " << steps_ + 1 << " (t = " << time_
+      << " s): x = (" << p_.position.col(i).transpose() << "), v = (" << p_.velocity.col(i).transpose()
+      << "), radius = " << p_.radius[i] << "; the time step may be too large for the material";
+  throw std::runtime_error(msg.str());
 }
 
 template <class Model>
 void Stepper<Model>::step() {
   // Setup evaluation, as LIGGGHTS does before the first step: forces without advancing history.
-  if (!forces_valid_) evaluate_forces(0.0);
+  if (!forces_valid_) evaluate_forces(0.0, false);
   kick_drift();
-  evaluate_forces(settings_.dt);
-  kick();
+  evaluate_forces(settings_.dt, true);
   time_ += settings_.dt;
   ++steps_;
   particle_steps_ += p_.count;

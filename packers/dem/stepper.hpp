@@ -4,9 +4,11 @@
 // The contact law is a template parameter (see contact/contact_model.hpp): no virtual call per contact.
 // Instantiated in stepper.cpp for the compositions packbed uses (HertzHistory).
 //
-// Determinism: loops over spheres use static OpenMP schedules, each thread accumulates into its own
-// force buffer and buffers are summed in thread order, so a run is reproducible for a given thread
-// count (and, with one thread, bit-identical to a serial run).
+// Threads and determinism: a step is two parallel regions (half kick + drift; forces, then sums + half
+// kick). Each sphere's force is written by the thread that owns its slot only: a pair (i < j) adds
+// its force to i in i's row and stores the reaction on j in the pair's slot; after a barrier j sums
+// the reactions of its incoming pairs in list order. No per-thread buffers to clear or reduce, and the
+// sums come in the same order for any thread count, so runs are bit-identical for 1, 2, ... threads.
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
@@ -30,6 +32,11 @@ struct StepperSettings {
   // Speeds above this are clamped (and counted), the second guard against blow-ups. inf = off.
   double speed_limit = std::numeric_limits<double>::infinity();
   int threads = 1;
+  // Reorder the slots by cell at every neighbour-list rebuild (contact history follows the spheres;
+  // ids() maps slots back to insertion order). Keeps a thread's block of slots a compact slab of the
+  // bed, so threads share only the spheres on the slab faces instead of every cache line. Off by
+  // default so that callers which follow a sphere by its slot (the unit tests) keep working.
+  bool sort_spatially = false;
   // Below this many spheres per thread the OpenMP fork/join costs more than it saves (and on a busy
   // machine far more); fewer threads are then used. The choice depends only on the sphere count, so
   // runs stay reproducible for a given thread count.
@@ -45,7 +52,8 @@ class Stepper {
   Stepper(WallSet walls, const Params& particle_particle, const Params& particle_wall,
           const StepperSettings& settings, int capacity);
 
-  // Adds a sphere at rest in rotation; returns its id (ids are consecutive from 0).
+  // Adds a sphere at rest in rotation; returns its slot, which is also its id (ids are consecutive
+  // from 0). With settings.sort_spatially the slot changes at the next rebuild; ids() follows it.
   int add(const Vec3& x, const Vec3& v, double radius, double density);
 
   // One velocity-Verlet step of settings().dt. Throws std::runtime_error naming the sphere and step
@@ -58,6 +66,8 @@ class Stepper {
   ParticleArrays& particles() { return p_; }
   const ParticleArrays& particles() const { return p_; }
   int size() const { return p_.count; }
+  // Insertion id of the sphere in each slot (the identity unless settings.sort_spatially).
+  const std::vector<std::int32_t>& ids() const { return id_; }
   const StepperSettings& settings() const { return settings_; }
   const WallSet& walls() const { return walls_; }
   void set_gravity(const Vec3& g) { settings_.gravity = g; }
@@ -85,18 +95,28 @@ class Stepper {
 
  private:
   void rebuild();
-  void evaluate_forces(double history_dt);  // history_dt = 0: forces only, spring history not advanced
+  struct ThreadTally;
+  void reorder(const std::vector<std::int32_t>& old_slot);  // slot s takes the sphere of old_slot[s]
+  // history_dt = 0: forces only, spring history not advanced. then_kick: finish the step with the
+  // second half kick in the same parallel region.
+  void evaluate_forces(double history_dt, bool then_kick);
   void kick_drift();  // half kick + drift; tracks displacement since the last rebuild
-  void kick();        // second half kick, non-finite guard, speed limit
+  void half_kick(int i, ThreadTally& tally);  // second half kick of sphere i, non-finite guard, speed limit
+  void report_non_finite(int slot) const;
 
   WallSet walls_;
   Params pp_, pw_;
   StepperSettings settings_;
   ParticleArrays p_;
   Eigen::Matrix3Xd reference_position_;  // positions at the last rebuild
-  CompressedRows pairs_, wall_rows_;
+  std::vector<std::int32_t> id_;  // insertion id of the sphere in each slot
+  CompressedRows pairs_, wall_rows_, incoming_;
   std::vector<History> pair_history_, wall_history_;
-  std::vector<Eigen::Matrix3Xd> thread_force_, thread_torque_;
+  // What pair k (i < j) does to j, stored by i's thread and summed by j's (see the top of the file).
+  struct Reaction {
+    Vec3 force, torque;
+  };
+  std::vector<Reaction> reaction_;
   int threads_ = 1;                   // requested
   // Per-thread tallies, padded so that threads do not share a cache line; reused every step.
   struct alignas(64) ThreadTally {
