@@ -7,6 +7,7 @@
 // left it and comes back).
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/vec.hpp"
 #include "geometry/wall.hpp"
@@ -60,16 +61,17 @@ double first_hit_circle_plane(const Circle& path, double theta_max, const Vec3& 
 // ---- any smooth path, by bracketing ----
 
 // First s in [0, s_max] at which g(s) <= 0, for a gap function g with derivative dg (g(s, dg)
-// returns g and writes dg). The path is sampled at `samples` points; a sign change is refined by
-// bisection, and a sampled interval whose derivative goes from negative to positive is searched for
-// its minimum first, so grazing dips between samples are found too. A start with g(0) <= tol counts
-// as touching: the obstacle is armed only once the gap has opened beyond tol.
+// returns g and writes dg), given its samples g_at[i], dg_at[i] at s_i = s_max i / samples,
+// i = 0..samples (a stage's sample positions are shared by all its obstacles, so callers compute
+// them once). A sign change is refined by regula falsi on g, and a sampled interval whose
+// derivative goes from negative to positive is searched for its minimum first, so grazing dips
+// between samples are found too. A start with g(0) <= tol counts as touching: the obstacle is armed
+// only once the gap has opened beyond tol.
 template <class GapFn>
-double first_entry(GapFn&& g, double s_max, int samples, double tol) {
-  double dg0 = 0.0;
-  double g0 = g(0.0, dg0);
-  bool armed = g0 > tol;
-  double sa = 0.0, ga = g0, dga = dg0;
+double first_entry_sampled(GapFn&& g, const double* g_at, const double* dg_at, double s_max,
+                           int samples, double tol) {
+  bool armed = g_at[0] > tol;
+  double sa = 0.0, dga = dg_at[0];
   auto bisect_root = [&](double lo, double hi) {
     // invariant: g(lo) > 0 >= g(hi). Illinois regula falsi: superlinear, and bracketing, so it
     // cannot leave the interval; stops once the bracket is far below the contact tolerance.
@@ -95,11 +97,10 @@ double first_entry(GapFn&& g, double s_max, int samples, double tol) {
   };
   for (int i = 1; i <= samples; ++i) {
     const double s = s_max * i / samples;
-    double dgb;
-    const double gb = g(s, dgb);
+    const double gb = g_at[i], dgb = dg_at[i];
     if (!armed) {
       if (gb > tol) armed = true;
-      sa = s; ga = gb; dga = dgb;
+      sa = s; dga = dgb;
       continue;
     }
     if (gb <= 0) return bisect_root(sa, s);
@@ -114,10 +115,17 @@ double first_entry(GapFn&& g, double s_max, int samples, double tol) {
       double d;
       if (g(hi, d) <= 0) return bisect_root(sa, hi);
     }
-    sa = s; ga = gb; dga = dgb;
+    sa = s; dga = dgb;
   }
-  (void)ga;
   return kNoHit;
+}
+
+// first_entry_sampled with the samples taken from g itself.
+template <class GapFn>
+double first_entry(GapFn&& g, double s_max, int samples, double tol) {
+  std::vector<double> g_at(static_cast<std::size_t>(samples) + 1), dg_at(g_at.size());
+  for (int i = 0; i <= samples; ++i) g_at[i] = g(s_max * i / samples, dg_at[i]);
+  return first_entry_sampled(g, g_at.data(), dg_at.data(), s_max, samples, tol);
 }
 
 // First sign change of a scalar function f on (0, s_max] relative to the sign of f just after 0,

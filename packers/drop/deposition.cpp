@@ -647,7 +647,18 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
 
     queue_.clear();
     queue_.push({st.s_end, Event::Kind::stage_end, -1});
+    // Obstacles without a closed form are followed by sampling their gap along the path; the
+    // sample positions are the stage's, computed once (on first need) and shared by all of them.
     const int samples = st.kind == Stage::Kind::arc ? 10 : 24;
+    sample_x_.clear();
+    auto ensure_samples = [&] {
+      if (!sample_x_.empty()) return;
+      sample_x_.resize(samples + 1);
+      sample_v_.resize(samples + 1);
+      for (int i = 0; i <= samples; ++i) st.eval(st.s_end * i / samples, sample_x_[i], sample_v_[i]);
+      g_at_.resize(samples + 1);
+      dg_at_.resize(samples + 1);
+    };
     for (int k = 0; k < static_cast<int>(local_.size()); ++k) {
       const Obstacle& o = local_[k];
       const bool touching = gaps[k] <= tol;
@@ -658,16 +669,21 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
         if (st.kind == Stage::Kind::arc) {
           s = first_hit_circle_sphere(st.arc, st.s_end, o.q, o.L, touching);
         } else {
-          s = first_entry(
+          auto sphere_gap = [&](const Vec3& p, const Vec3& vel, double& dg) {
+            const Vec3 d = p - o.q;
+            const double n = d.norm();
+            dg = d.dot(vel) / n;
+            return n - o.L;
+          };
+          ensure_samples();
+          for (int i = 0; i <= samples; ++i) g_at_[i] = sphere_gap(sample_x_[i], sample_v_[i], dg_at_[i]);
+          s = first_entry_sampled(
               [&](double x, double& dg) {
                 Vec3 p, vel;
                 st.eval(x, p, vel);
-                const Vec3 d = p - o.q;
-                const double n = d.norm();
-                dg = d.dot(vel) / n;
-                return n - o.L;
+                return sphere_gap(p, vel, dg);
               },
-              st.s_end, samples, tol);
+              g_at_.data(), dg_at_.data(), st.s_end, samples, tol);
         }
       } else {
         const Wall& w = walls_.walls[o.id];
@@ -675,15 +691,20 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
           s = first_hit_circle_plane(st.arc, st.s_end, kUp, r, touching);
         } else {
           if (fast_wall_point(w, bc).distance - r > br + tol) continue;
-          s = first_entry(
+          auto wall_gap = [&](const Vec3& p, const Vec3& vel, double& dg) {
+            const WallPoint wp = fast_wall_point(w, p);
+            dg = wp.normal.dot(vel);
+            return wp.distance - r;
+          };
+          ensure_samples();
+          for (int i = 0; i <= samples; ++i) g_at_[i] = wall_gap(sample_x_[i], sample_v_[i], dg_at_[i]);
+          s = first_entry_sampled(
               [&](double x, double& dg) {
                 Vec3 p, vel;
                 st.eval(x, p, vel);
-                const WallPoint wp = fast_wall_point(w, p);
-                dg = wp.normal.dot(vel);
-                return wp.distance - r;
+                return wall_gap(p, vel, dg);
               },
-              st.s_end, samples, tol);
+              g_at_.data(), dg_at_.data(), st.s_end, samples, tol);
         }
       }
       if (s <= st.s_end) queue_.push({s, Event::Kind::contact, k});
