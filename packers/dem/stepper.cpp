@@ -17,6 +17,7 @@ Stepper<Model>::Stepper(WallSet walls, const Params& particle_particle, const Pa
                         const StepperSettings& settings, int capacity)
     : walls_(std::move(walls)), pp_(particle_particle), pw_(particle_wall), settings_(settings) {
   threads_ = std::max(1, settings.threads);
+  processors_ = std::max(1, omp_get_num_procs());
   tally_.reserve(threads_);
   p_.reserve(capacity);
   id_.reserve(capacity);

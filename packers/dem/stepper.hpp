@@ -10,6 +10,7 @@
 // the reactions of its incoming pairs in list order. No per-thread buffers to clear or reduce, and the
 // sums come in the same order for any thread count, so runs are bit-identical for 1, 2, ... threads.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -127,10 +128,13 @@ class Stepper {
     int first_bad = -1;
   };
   std::vector<ThreadTally> tally_;
+  // Results do not depend on the team (see the top of the file), only the speed does: no more threads
+  // than processors, whose barriers would wait for descheduled threads.
   int team_size() const {
     const int by_count = 1 + p_.count / std::max(1, settings_.min_particles_per_thread);
-    return std::max(1, std::min(threads_, by_count));
+    return std::max(1, std::min({threads_, by_count, processors_}));
   }
+  int processors_ = 1;
   bool needs_rebuild_ = true;
   bool forces_valid_ = false;
   double max_displacement2_ = 0.0;

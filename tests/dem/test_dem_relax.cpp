@@ -99,15 +99,16 @@ TEST_CASE("dem_relax with relax_time 0 returns the input unchanged; bad times ar
   CHECK_THROWS_AS(dem_relax(scene, bed, std::nan(""), 1), InputError);
 }
 
-TEST_CASE("dem_relax is deterministic for a given thread count", "[regression]") {
+TEST_CASE("dem_relax is deterministic and the same for one and two threads", "[regression]") {
   const Scene scene = relax_scene(300);
   const Packing& bed = drop_bed();
+  const DemResult one = dem_relax(scene, bed, 0.01, 1);
   for (int threads : {1, 2}) {
     const DemResult a = dem_relax(scene, bed, 0.01, threads);
-    const DemResult b = dem_relax(scene, bed, 0.01, threads);
     INFO("threads " << threads);
-    CHECK(a.stats.steps == b.stats.steps);
-    CHECK(a.packing.centres == b.packing.centres);
+    CHECK(a.stats.steps == one.stats.steps);
+    CHECK(a.packing.centres == one.packing.centres);
+    CHECK(a.packing.radii == bed.radii);  // returned in the input order despite the re-sorted slots
   }
 }
 

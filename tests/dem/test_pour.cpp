@@ -73,7 +73,7 @@ TEST_CASE("Rain pour into a scene with a tube and a plate stays inside, with sma
   CHECK(r.packing.centres.row(2).maxCoeff() < 0.015);
 }
 
-TEST_CASE("Same seed and thread count give identical packings (dem_pack)", "[regression]") {
+TEST_CASE("Same seed gives identical packings for one and two threads (dem_pack)", "[regression]") {
   const Scene scene = small_scene(DemParameters::Pouring::cloud, 80);
   Scene short_scene = scene;
   short_scene.dem.max_time = 0.08;
@@ -83,7 +83,9 @@ TEST_CASE("Same seed and thread count give identical packings (dem_pack)", "[reg
   CHECK((a.packing.centres - b.packing.centres).cwiseAbs().maxCoeff() == 0.0);
   const DemResult c = dem_pack(short_scene, radii, 1), d = dem_pack(short_scene, radii, 1);
   CHECK((c.packing.centres - d.packing.centres).cwiseAbs().maxCoeff() == 0.0);
-  // One and two threads differ only by the order of force summation: close, not necessarily equal.
+  // Forces are summed in list order for any team (packers/dem/stepper.hpp): one thread gives the
+  // same bed as two, bit for bit.
+  CHECK((a.packing.centres - c.packing.centres).cwiseAbs().maxCoeff() == 0.0);
   short_scene.seed = 43;
   const DemResult e = dem_pack(short_scene, radii, 1);
   CHECK((e.packing.centres - c.packing.centres).cwiseAbs().maxCoeff() > 1e-4);
