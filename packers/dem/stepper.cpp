@@ -11,6 +11,18 @@
 #include "geometry/wall.hpp"
 
 namespace packbed::dem {
+namespace {
+
+// Inside a parallel region: body(i) for the slots of this thread's blocks. A team smaller than the
+// block count (a nested region gets one thread) takes several blocks each, so every slot is visited.
+template <class Body>
+void for_own_slots(const std::vector<int>& block_start, Body&& body) {
+  const int blocks = static_cast<int>(block_start.size()) - 1;
+  for (int b = omp_get_thread_num(); b < blocks; b += omp_get_num_threads())
+    for (int i = block_start[b]; i < block_start[b + 1]; ++i) body(i);
+}
+
+}  // namespace
 
 template <class Model>
 Stepper<Model>::Stepper(WallSet walls, const Params& particle_particle, const Params& particle_wall,
@@ -94,10 +106,31 @@ void Stepper<Model>::rebuild() {
   wall_history_ = std::move(wall_history);
   incoming_pairs(pairs_, incoming_);
   reaction_.resize(pairs_.partners.size());
+  balance_blocks();
   reference_position_.leftCols(n) = p_.position.leftCols(n);
   max_displacement2_ = 0.0;
   needs_rebuild_ = false;
   ++rebuilds_;
+}
+
+template <class Model>
+void Stepper<Model>::balance_blocks() {
+  const int n = p_.count, nt = team_size();
+  // A list entry costs about as much as a contact test; the integration of a sphere about two.
+  constexpr std::int64_t kSphereCost = 2;
+  auto row = [](const CompressedRows& rows, int i) -> std::int64_t {
+    return i < rows.rows() ? rows.offsets[i + 1] - rows.offsets[i] : 0;
+  };
+  std::int64_t total = 0;
+  for (int i = 0; i < n; ++i) total += kSphereCost + row(pairs_, i) + row(wall_rows_, i);
+  block_start_.assign(nt + 1, n);
+  block_start_[0] = 0;
+  std::int64_t done = 0;
+  int b = 1;
+  for (int i = 0; i < n && b < nt; ++i) {
+    done += kSphereCost + row(pairs_, i) + row(wall_rows_, i);
+    while (b < nt && done * nt >= total * b) block_start_[b++] = i + 1;
+  }
 }
 
 template <class Model>
@@ -108,7 +141,7 @@ void Stepper<Model>::compute_forces() {
 template <class Model>
 void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
   if (needs_rebuild_) rebuild();
-  const int n = p_.count, nt = team_size();
+  const int nt = team_size();
   std::vector<ThreadTally>& tally = tally_;
   tally.assign(nt, ThreadTally{});
   const double cap = settings_.overlap_cap;
@@ -137,8 +170,7 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
   {
     ThreadTally s;
     // Own row and walls: the force on i from every contact i takes part in as the lower slot.
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
+    for_own_slots(block_start_, [&](int i) {
       const Vec3 xi = x.col(i), vi = v.col(i), wi = w.col(i);
       const double ri = r[i], mi = m[i];
       Vec3 fi = mi * g;
@@ -209,11 +241,11 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
       }
       force.col(i) = fi;
       torque.col(i) = ti;
-    }
-    // (barrier above: every reaction is stored) The reactions on j from the rows of lower slots, in
-    // list order, then the second half kick while the sphere's data are still in cache.
-#pragma omp for schedule(static) nowait
-    for (int j = 0; j < n; ++j) {
+    });
+#pragma omp barrier
+    // Every reaction is stored: the reactions on j from the rows of lower slots, in list order, then
+    // the second half kick while the sphere's data are still in cache.
+    for_own_slots(block_start_, [&](int j) {
       Vec3 f = force.col(j), tq = torque.col(j);
       for (std::int32_t e = incoming_offsets[j]; e < incoming_offsets[j + 1]; ++e) {
         f += reaction[incoming[e]].force;
@@ -222,7 +254,7 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
       force.col(j) = f;
       torque.col(j) = tq;
       if (then_kick) half_kick(j, s);
-    }
+    });
     tally[omp_get_thread_num()] = s;
   }
   current_max_overlap_rel_ = 0.0;
@@ -247,16 +279,16 @@ void Stepper<Model>::kick_drift() {
   const double dt = settings_.dt, half = 0.5 * dt;
   std::vector<ThreadTally>& tally = tally_;
   tally.assign(nt, ThreadTally{});
+  if (block_start_.size() != static_cast<std::size_t>(nt) + 1 || block_start_.back() != n) balance_blocks();  // spheres added
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     double worst = 0.0;
-#pragma omp for schedule(static) nowait
-    for (int i = 0; i < n; ++i) {
+    for_own_slots(block_start_, [&](int i) {
       p_.velocity.col(i) += (half * p_.inv_mass[i]) * p_.force.col(i);
       p_.angular_velocity.col(i) += (half * p_.inv_inertia[i]) * p_.torque.col(i);
       p_.position.col(i) += dt * p_.velocity.col(i);
       worst = std::max(worst, (p_.position.col(i) - reference_position_.col(i)).squaredNorm());
-    }
+    });
     tally[omp_get_thread_num()].max_displacement2 = worst;
   }
   for (const ThreadTally& s : tally) max_displacement2_ = std::max(max_displacement2_, s.max_displacement2);

@@ -5,7 +5,7 @@
 // Instantiated in stepper.cpp for the compositions packbed uses (HertzHistory).
 //
 // Threads and determinism: a step is two parallel regions (half kick + drift; forces, then sums + half
-// kick). Each sphere's force is written by the thread that owns its slot only: a pair (i < j) adds
+// kick), each thread on one block of slots. Each sphere's force is written by the thread that owns its slot only: a pair (i < j) adds
 // its force to i in i's row and stores the reaction on j in the pair's slot; after a barrier j sums
 // the reactions of its incoming pairs in list order. No per-thread buffers to clear or reduce, and the
 // sums come in the same order for any thread count, so runs are bit-identical for 1, 2, ... threads.
@@ -104,6 +104,7 @@ class Stepper {
   void kick_drift();  // half kick + drift; tracks displacement since the last rebuild
   void half_kick(int i, ThreadTally& tally);  // second half kick of sphere i, non-finite guard, speed limit
   void report_non_finite(int slot) const;
+  void balance_blocks();  // block_start_ for the current team, lists and count
 
   WallSet walls_;
   Params pp_, pw_;
@@ -118,6 +119,10 @@ class Stepper {
     Vec3 force, torque;
   };
   std::vector<Reaction> reaction_;
+  // Thread b works on slots block_start_[b] .. block_start_[b+1], blocks of about equal work (list
+  // entries plus a per-sphere constant), set at each rebuild: with equal slot counts a bed dense at the
+  // bottom and still raining on top left one thread idle half the time.
+  std::vector<int> block_start_;
   int threads_ = 1;                   // requested
   // Per-thread tallies, padded so that threads do not share a cache line; reused every step.
   struct alignas(64) ThreadTally {
