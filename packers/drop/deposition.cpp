@@ -384,8 +384,9 @@ void Deposition::land(Vec3& c, double t, int hit_sphere, int hit_wall, double r)
     c = q + (radii_[hit_sphere] + r) * (c - q).normalized();
   }
   // The next stages roll downhill from here: gather a neighbourhood reaching lower than higher.
+  // Kept small (every event scans the whole list); a stage that leaves it gathers again.
   const double reach = r_max_ + r;
-  gather(c - Vec3(0, 0, 0.5 * reach), 1.5 * reach, r);
+  gather(c - Vec3(0, 0, 0.25 * reach), reach, r);
 }
 
 Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
