@@ -5,6 +5,7 @@
 // instead of differences), clamped, and with an explicit rule for obstacles already touched at the
 // start of a motion (the caller says so; a touched obstacle is only hit again after the path has
 // left it and comes back).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -105,15 +106,31 @@ double first_entry_sampled(GapFn&& g, const double* g_at, const double* dg_at, d
     }
     if (gb <= 0) return bisect_root(sa, s);
     if (dga < 0 && dgb > 0) {  // a minimum inside: does it dip below zero?
-      double lo = sa, hi = s;
+      // Locate it by Illinois regula falsi on g' (superlinear, bracketing; plain bisection took
+      // ~50 path evaluations), leaving as soon as a point inside is seen or the gap cannot close:
+      // across a simple minimum |g'| stays below its values at the bracket ends, so
+      // g >= g(mid) - max|g'| (hi - lo) on the bracket.
+      double lo = sa, hi = s, dlo = dga, dhi = dgb;  // dlo, dhi: scaled by Illinois
+      double slope = std::max(-dga, dgb);             // true |g'| bound at the bracket ends
+      int side = 0;
       for (int it = 0; it < 100 && hi - lo > 1e-15 * s_max; ++it) {
-        const double mid = 0.5 * (lo + hi);
+        double mid = (lo * dhi - hi * dlo) / (dhi - dlo);
+        if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
         double d;
-        g(mid, d);
-        if (d < 0) lo = mid; else hi = mid;
+        const double gm = g(mid, d);
+        if (gm <= 0) return bisect_root(sa, mid);
+        if (d < 0) {
+          lo = mid; dlo = d;
+          if (side == -1) dhi *= 0.5;
+          side = -1;
+        } else {
+          hi = mid; dhi = d;
+          if (side == 1) dlo *= 0.5;
+          side = 1;
+        }
+        slope = std::max(slope, std::abs(d));
+        if (gm > slope * (hi - lo)) break;  // no dip below zero in what is left
       }
-      double d;
-      if (g(hi, d) <= 0) return bisect_root(sa, hi);
     }
     sa = s; dga = dgb;
   }

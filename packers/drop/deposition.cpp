@@ -612,7 +612,9 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
         s_dom = std::min({s_dom, M_PI, chord_angle}) * (1 - 1e-9);
         // End of the stage: descent stops or a multiplier vanishes.
         auto ends = [&](double s) {
-          const Vec3 x = st.at(s), t = st.velocity(s).normalized();
+          Vec3 x, vel;
+          st.eval(s, x, vel);
+          const Vec3 t = vel.normalized();
           const Vec3 na_ = (x - st.pivot).normalized();
           const Vec3 nb_ = sgn_n * horizontal_unit(Vec3(x.x() - st.axis.x(), x.y() - st.axis.y(), 0));
           const Vec3 up_perp = kUp - kUp.dot(t) * t;
