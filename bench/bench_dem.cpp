@@ -1,10 +1,13 @@
 // DEM speed on the LIGGGHTS comparison scene: 3,500 glass spheres of 3.2 mm dropped at once (a cloud)
 // into a 45 mm cylinder, dt = 5e-6 s. Prints microseconds per particle-step for each thread count.
-//   bench_dem [physical_time_s=0.5] [threads=1,2] [dt=5e-6] [count=3500] [skin_m=0 (default 0.1 d)]
+//   bench_dem [physical_time_s=0.5] [threads=1,2] [dt=5e-6] [count=3500] [skin_m=0 (default 0.1 d)] [seed=1]
 //   bench_dem deck DIR [physical_time_s=0.5] [dt=5e-6] [count=3500]
 //       writes the LIGGGHTS 3.8 deck of the same scene (bench/liggghts/compare runs both).
-// The packing of the first thread count is written to ./packbed_packing.csv (x,y,z,radius).
+// The packing of the first thread count is written to ./packbed_packing.csv (x,y,z,radius). The seed
+// moves the insertion positions: the spread of the bed over seeds is what a porosity difference
+// between two engines should be compared with.
 // CPU time is printed beside wall time: on a shared machine wall time includes waiting for a core.
+#include <cstdint>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
@@ -26,8 +29,9 @@ double cpu_seconds() {
 }
 }  // namespace
 
-Scene bench_scene(int count, double dt, double physical_time, double skin) {
+Scene bench_scene(int count, double dt, double physical_time, double skin, std::uint64_t seed = 1) {
   Scene scene;
+  scene.seed = seed;
   scene.name = "bench_dem_45mm";
   scene.container.diameter = 0.045;
   scene.container.height = 0.25;
@@ -69,12 +73,13 @@ int main(int argc, char** argv) {
   const double dt = argc > 3 ? std::atof(argv[3]) : 5e-6;
   const int count = argc > 4 ? std::atoi(argv[4]) : 3500;
   const double skin = argc > 5 ? std::atof(argv[5]) : 0.0;
+  const std::uint64_t seed = argc > 6 ? std::strtoull(argv[6], nullptr, 10) : 1;
 
-  const Scene scene = bench_scene(count, dt, physical_time, skin);
+  const Scene scene = bench_scene(count, dt, physical_time, skin, seed);
   const std::vector<double> radii(count, 1.6e-3);
 
-  std::printf("# bench_dem: %d spheres d = 3.2 mm, 45 mm cylinder, cloud, dt = %g s, %g s physical\n", count, dt,
-              physical_time);
+  std::printf("# bench_dem: %d spheres d = 3.2 mm, 45 mm cylinder, cloud, dt = %g s, %g s physical, seed %llu\n",
+              count, dt, physical_time, static_cast<unsigned long long>(seed));
   std::printf("threads  steps  pack_s  us_per_particle_step  cpu_us_per_particle_step  ke_per_sphere_J  "
               "max_overlap_rel  final_overlap_rel\n");
   for (int t : thread_counts) {

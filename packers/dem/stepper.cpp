@@ -11,18 +11,6 @@
 #include "geometry/wall.hpp"
 
 namespace packbed::dem {
-namespace {
-
-// Inside a parallel region: body(i) for the slots of this thread's blocks. A team smaller than the
-// block count (a nested region gets one thread) takes several blocks each, so every slot is visited.
-template <class Body>
-void for_own_slots(const std::vector<int>& block_start, Body&& body) {
-  const int blocks = static_cast<int>(block_start.size()) - 1;
-  for (int b = omp_get_thread_num(); b < blocks; b += omp_get_num_threads())
-    for (int i = block_start[b]; i < block_start[b + 1]; ++i) body(i);
-}
-
-}  // namespace
 
 template <class Model>
 Stepper<Model>::Stepper(WallSet walls, const Params& particle_particle, const Params& particle_wall,
@@ -169,8 +157,14 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     ThreadTally s;
+    // Thread t takes blocks t, t + team, ... (one block each unless the team is smaller, as in a
+    // nested region). Plain loops rather than a callback: GCC would not inline a lambda this big, and
+    // the tallies and constants would then live in memory.
+    const int blocks = static_cast<int>(block_start_.size()) - 1;
+    const int first_block = omp_get_thread_num(), team = omp_get_num_threads();
     // Own row and walls: the force on i from every contact i takes part in as the lower slot.
-    for_own_slots(block_start_, [&](int i) {
+    for (int b = first_block; b < blocks; b += team)
+    for (int i = block_start_[b]; i < block_start_[b + 1]; ++i) {
       const Vec3 xi = x.col(i), vi = v.col(i), wi = w.col(i);
       const double ri = r[i], mi = m[i];
       Vec3 fi = mi * g;
@@ -241,11 +235,12 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
       }
       force.col(i) = fi;
       torque.col(i) = ti;
-    });
+    }
 #pragma omp barrier
     // Every reaction is stored: the reactions on j from the rows of lower slots, in list order, then
     // the second half kick while the sphere's data are still in cache.
-    for_own_slots(block_start_, [&](int j) {
+    for (int b = first_block; b < blocks; b += team)
+    for (int j = block_start_[b]; j < block_start_[b + 1]; ++j) {
       Vec3 f = force.col(j), tq = torque.col(j);
       for (std::int32_t e = incoming_offsets[j]; e < incoming_offsets[j + 1]; ++e) {
         f += reaction[incoming[e]].force;
@@ -254,7 +249,7 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
       force.col(j) = f;
       torque.col(j) = tq;
       if (then_kick) half_kick(j, s);
-    });
+    }
     tally[omp_get_thread_num()] = s;
   }
   current_max_overlap_rel_ = 0.0;
@@ -283,12 +278,14 @@ void Stepper<Model>::kick_drift() {
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     double worst = 0.0;
-    for_own_slots(block_start_, [&](int i) {
+    const int blocks = static_cast<int>(block_start_.size()) - 1;
+    for (int b = omp_get_thread_num(); b < blocks; b += omp_get_num_threads())
+    for (int i = block_start_[b]; i < block_start_[b + 1]; ++i) {
       p_.velocity.col(i) += (half * p_.inv_mass[i]) * p_.force.col(i);
       p_.angular_velocity.col(i) += (half * p_.inv_inertia[i]) * p_.torque.col(i);
       p_.position.col(i) += dt * p_.velocity.col(i);
       worst = std::max(worst, (p_.position.col(i) - reference_position_.col(i)).squaredNorm());
-    });
+    }
     tally[omp_get_thread_num()].max_displacement2 = worst;
   }
   for (const ThreadTally& s : tally) max_displacement2_ = std::max(max_displacement2_, s.max_displacement2);
@@ -297,7 +294,7 @@ void Stepper<Model>::kick_drift() {
 }
 
 template <class Model>
-void Stepper<Model>::half_kick(int i, ThreadTally& s) {
+PACKBED_DEM_INLINE void Stepper<Model>::half_kick(int i, ThreadTally& s) {  // inlined: once per sphere-step
   const double half = 0.5 * settings_.dt, vmax = settings_.speed_limit;
   p_.velocity.col(i) += (half * p_.inv_mass[i]) * p_.force.col(i);
   p_.angular_velocity.col(i) += (half * p_.inv_inertia[i]) * p_.torque.col(i);
