@@ -13,40 +13,17 @@
 #include "app/overlay_plot.hpp"
 #include "app/pack_run.hpp"
 #include "app/progress_bar.hpp"
+#include "app/sweep_grid.hpp"
 #include "core/input_error.hpp"
 #include "core/output_dir.hpp"
 #include "core/packing_io.hpp"
 #include "core/size_distribution.hpp"
-#if __has_include("packers/dem/liggghts_deck.hpp")
 #include "packers/dem/liggghts_deck.hpp"
-#endif
 
 namespace packbed {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) items.push_back(item);
-  if (!text.empty() && text.back() == ',') items.push_back("");
-  return items;
-}
-
-std::vector<std::string> parse_methods(const std::string& text) {
-  const std::vector<std::string> items = split_list(text);
-  if (items.empty()) throw InputError("--methods", "give at least one method (drop, dem, drop+dem, liggghts)");
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    const std::string& m = items[k];
-    if (m != "drop" && m != "dem" && m != "drop+dem" && m != "liggghts")
-      throw InputError("--methods", "unknown method '" + m + "' (valid: drop, dem, drop+dem, liggghts)");
-    for (std::size_t j = 0; j < k; ++j)
-      if (items[j] == m) throw InputError("--methods", "method '" + m + "' given twice");
-  }
-  return items;
-}
 
 bool on_path(const std::string& program) {
   const char* path = std::getenv("PATH");
@@ -58,15 +35,8 @@ bool on_path(const std::string& program) {
   return false;
 }
 
-#if __has_include("packers/dem/liggghts_deck.hpp")
-constexpr bool have_liggghts_exporter = true;
-#else
-constexpr bool have_liggghts_exporter = false;
-#endif
-
 // Empty when liggghts can run here; otherwise why not (the note shown in the table).
 std::string liggghts_skip_note() {
-  if (!have_liggghts_exporter) return "skipped: this build has no LIGGGHTS deck exporter (packers/dem/liggghts_deck.hpp)";
   if (!on_path("liggghts")) return "skipped: the liggghts program is not on PATH";
   return "";
 }
@@ -77,7 +47,6 @@ PackRun run_liggghts(const Scene& scene, const fs::path& deck_dir) {
   PackRun run;
   run.scene = scene;
   run.method = "liggghts";
-#if __has_include("packers/dem/liggghts_deck.hpp")
   fs::create_directories(deck_dir);
   write_liggghts_deck(scene, draw_radii(scene), deck_dir.string());
   const auto start = std::chrono::steady_clock::now();
@@ -92,9 +61,6 @@ PackRun run_liggghts(const Scene& scene, const fs::path& deck_dir) {
   const auto analyse_start = std::chrono::steady_clock::now();
   run.analysis = analyse(run.packing, scene);
   run.analyse_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - analyse_start).count();
-#else
-  (void)deck_dir;
-#endif
   return run;
 }
 
@@ -136,12 +102,12 @@ void add_compare_command(CLI::App& app) {
   CLI::App* compare = app.add_subcommand(
       "compare", "pack the same scene and seed with several methods; porosity, error and speed-up against dem");
   add_scene_options(*compare, options->scene);
-  compare->add_option("--methods", options->methods, "comma-separated: drop, dem, drop+dem, liggghts (default drop,dem)");
+  compare->add_option("--methods", options->methods, "comma-separated: drop, dem, liggghts (default drop,dem)");
   compare->add_option("--threads", options->threads, "threads per run (0 = all cores)")->check(CLI::NonNegativeNumber);
   compare->add_option("--out", options->out, "write compare.md, compare.csv, profiles.svg and <method>/ here")
       ->required();
   compare->callback([options] {
-    const std::vector<std::string> methods = parse_methods(options->methods);
+    const std::vector<std::string> methods = parse_method_list(options->methods, "--methods", compare_methods());
     const Scene scene = load_scene(options->scene);
     for (const std::string& a : scene.assumptions) std::cerr << "packbed: assumed: " << a << "\n";
     for (const std::string& w : scene.warnings) std::cerr << "packbed: warning: " << w << "\n";

@@ -114,7 +114,7 @@ void run_sweep(const SweepOptions& o) {
   for (int v : o.inserts.empty() ? std::vector<int>{} : parse_count_set(o.inserts, "--inserts")) inserts.push_back(v);
   if (!o.plates.empty()) plates.assign({});
   for (int v : o.plates.empty() ? std::vector<int>{} : parse_count_set(o.plates, "--plates")) plates.push_back(v);
-  const std::vector<std::string> methods = parse_method_list(o.methods, "--method");
+  const std::vector<std::string> methods = parse_method_list(o.methods, "--method", packing_methods());
   const std::string preset = !o.scene.scene_file.empty() ? fs::path(o.scene.scene_file).stem().string()
                              : o.scene.preset.empty()    ? std::string("default")
                                                          : o.scene.preset;
@@ -272,7 +272,7 @@ void add_sweep_command(CLI::App& app) {
   preset->excludes(scene);
   sweep->add_option("--inserts", o->inserts, "insert counts: a range 0..7, a list 0,3,6, or both");
   sweep->add_option("--plates", o->plates, "plate counts: a range or a list, e.g. 0,4,8,16");
-  sweep->add_option("--method", o->methods, "drop, dem, drop+dem or a comma list (default drop)");
+  sweep->add_option("--method", o->methods, "drop, dem or a comma list (default drop)");
   sweep->add_option("--particles", s.particles, "number of particles per design");
   sweep->add_option("--seed", s.seed, "random seed (the same for every design)");
   sweep->add_option("--container-diameter", s.container_diameter, "container inner diameter [m]");

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/pack_run.hpp"
 #include "core/input_error.hpp"
 
 int main(int argc, char** argv) {
@@ -14,8 +15,8 @@ int main(int argc, char** argv) {
   std::string method = "drop", out;
   int threads = 0;
   add_scene_options(app, scene);
-  app.add_option("--method", method, "packer: dem (reference), drop (fast) or drop+dem (drop, then DEM relaxation)")
-      ->check(CLI::IsMember({"dem", "drop", "drop+dem"}));
+  app.add_option("--method", method, "packer: drop (fast, the default) or dem (reference)")
+      ->check(CLI::IsMember(packing_methods()));
   app.add_option("--threads", threads, "threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   app.add_option("--out", out, "write particles, report and profiles into this directory");
   add_check_command(app);

@@ -45,6 +45,16 @@ nlohmann::json dem_json(const DemStats& s) {
 
 }  // namespace
 
+const std::vector<std::string>& packing_methods() {
+  static const std::vector<std::string> methods{"drop", "dem"};
+  return methods;
+}
+
+const std::vector<std::string>& compare_methods() {
+  static const std::vector<std::string> methods{"drop", "dem", "liggghts"};
+  return methods;
+}
+
 PackRun pack_and_analyse(const Scene& scene, const std::string& method, int threads,
                          const Progress& progress) {
   PackRun run;
@@ -62,20 +72,8 @@ PackRun pack_and_analyse(const Scene& scene, const std::string& method, int thre
     run.packing = std::move(result.packing);
     run.method_report = dem_json(result.stats);
     run.method_report["per_particle_step_s"] = result.stats.per_particle_step_s;
-  } else if (method == "drop+dem") {
-    // Hybrid: the drop bed, then a DEM relaxation from rest for dem.relax_time (see dem_relax).
-    DropResult dropped = drop_pack(scene, radii, progress);
-    DemResult relaxed = dem_relax(scene, dropped.packing, scene.dem.relax_time, run.threads, progress);
-    run.packing = std::move(relaxed.packing);
-    nlohmann::json dem = dem_json(relaxed.stats);
-    dem["relax_time_s"] = scene.dem.relax_time;
-    dem["pack_s"] = relaxed.stats.pack_s;
-    dem["per_particle_step_s"] = relaxed.stats.per_particle_step_s;
-    nlohmann::json drop = drop_json(dropped.stats);
-    drop["pack_s"] = seconds_since(start) - relaxed.stats.pack_s;
-    run.method_report = {{"drop", drop}, {"dem", dem}, {"per_particle_step_s", relaxed.stats.per_particle_step_s}};
   } else {
-    throw InputError("--method", "unknown method '" + method + "' (valid: drop, dem, drop+dem)");
+    throw InputError("--method", "unknown method '" + method + "' (valid: drop, dem)");
   }
   run.pack_s = seconds_since(start);
   const auto analyse_start = std::chrono::steady_clock::now();

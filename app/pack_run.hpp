@@ -25,6 +25,13 @@ struct PackRun {
   double analyse_s = 0.0;
 };
 
+// The packers `--method` accepts: "drop" (fast) and "dem" (reference). A drop bed relaxed by DEM
+// was measured and removed: it closed about a quarter of the gap to DEM (README, bench/README.md).
+const std::vector<std::string>& packing_methods();
+
+// What `compare --methods` accepts: the packers and "liggghts" (the exported deck, when installed).
+const std::vector<std::string>& compare_methods();
+
 PackRun pack_and_analyse(const Scene& scene, const std::string& method, int threads,
                          const Progress& progress);
 

@@ -38,14 +38,17 @@ std::vector<int> parse_count_set(const std::string& text, const std::string& key
   return values;
 }
 
-std::vector<std::string> parse_method_list(const std::string& text, const std::string& key) {
+std::vector<std::string> parse_method_list(const std::string& text, const std::string& key,
+                                           const std::vector<std::string>& allowed) {
+  std::string valid;
+  for (const std::string& name : allowed) valid += (valid.empty() ? "" : ", ") + name;
   std::vector<std::string> methods;
   std::stringstream in(text);
   std::string item;
-  if (text.empty() || text.back() == ',') throw InputError(key, "give drop, dem, drop+dem or a comma list of them");
+  if (text.empty() || text.back() == ',') throw InputError(key, "give one of " + valid + " or a comma list of them");
   while (std::getline(in, item, ',')) {
-    if (item != "drop" && item != "dem" && item != "drop+dem")
-      throw InputError(key, "unknown method '" + item + "' (valid: drop, dem, drop+dem)");
+    if (std::find(allowed.begin(), allowed.end(), item) == allowed.end())
+      throw InputError(key, "unknown method '" + item + "' (valid: " + valid + ")");
     if (std::find(methods.begin(), methods.end(), item) != methods.end())
       throw InputError(key, "method '" + item + "' given twice");
     methods.push_back(item);

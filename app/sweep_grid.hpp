@@ -11,8 +11,9 @@ namespace packbed {
 // Bad text is an InputError on `key`.
 std::vector<int> parse_count_set(const std::string& text, const std::string& key);
 
-// Comma list of drop / dem / drop+dem, no duplicates (order kept); InputError on `key`.
-std::vector<std::string> parse_method_list(const std::string& text, const std::string& key);
+// Comma list of names from `allowed`, no duplicates (order kept); InputError on `key`.
+std::vector<std::string> parse_method_list(const std::string& text, const std::string& key,
+                                           const std::vector<std::string>& allowed);
 
 struct SweepJob {
   std::optional<int> inserts, plates;  // empty: the scene's own count

@@ -79,9 +79,8 @@ struct DemParameters {
   double settle_max_velocity = 0.01;    // [m/s]
   double settle_hold_time = 0.01;       // [s] both must hold this long
   double max_time = 3.0;                // [s] physical time limit
-  double skin = 0.0;                    // [m]; 0 = 0.1 * smallest diameter (dem packer default)
+  double skin = 0.0;                    // [m]; 0 = 0.25 * smallest diameter (set by resolve)
   double gravity = 9.81;                // [m/s^2]
-  double relax_time = 0.05;             // [s] DEM relaxation of a drop bed (--method drop+dem)
 };
 
 struct DropParameters {

@@ -105,8 +105,7 @@ std::string to_toml(const Scene& s) {
     << "\nsettle_kinetic_energy = " << format_double(d.settle_kinetic_energy)
     << "\nsettle_max_velocity = " << format_double(d.settle_max_velocity)
     << "\nsettle_hold_time = " << format_double(d.settle_hold_time) << "\nmax_time = " << format_double(d.max_time)
-    << "\nskin = " << format_double(d.skin) << "  # 0 = 0.25 x smallest diameter" << "\ngravity = " << format_double(d.gravity)
-    << "\nrelax_time = " << format_double(d.relax_time) << "  # s, drop+dem only\n";
+    << "\nskin = " << format_double(d.skin) << "  # 0 = 0.25 x smallest diameter" << "\ngravity = " << format_double(d.gravity) << "\n";
 
   o << "\n[drop]\ntolerance = " << format_double(s.drop.tolerance)
     << "\nmax_events_per_sphere = " << s.drop.max_events_per_sphere << "\nmax_redrops = " << s.drop.max_redrops
@@ -152,7 +151,7 @@ nlohmann::json to_json(const Scene& s) {
         {"insertion_z_max", d.insertion_z_max}, {"initial_velocity", d.initial_velocity},
         {"settle_kinetic_energy", d.settle_kinetic_energy}, {"settle_max_velocity", d.settle_max_velocity},
         {"settle_hold_time", d.settle_hold_time}, {"max_time", d.max_time}, {"skin", d.skin},
-        {"gravity", d.gravity}, {"relax_time", d.relax_time}}},
+        {"gravity", d.gravity}}},
       {"drop",
        {{"tolerance", s.drop.tolerance}, {"max_events_per_sphere", s.drop.max_events_per_sphere},
         {"max_redrops", s.drop.max_redrops}, {"release_height", s.drop.release_height}}},

@@ -196,7 +196,7 @@ void read_particles(const Section& s, Scene& scene) {
 void read_dem(const Section& s, DemParameters& d) {
   s.only({"dt", "rayleigh_fraction", "pouring", "insertion_rate", "insertion_z_min", "insertion_z_max",
           "initial_velocity", "settle_kinetic_energy", "settle_max_velocity", "settle_hold_time", "max_time",
-          "skin", "gravity", "relax_time"});
+          "skin", "gravity"});
   s.number("dt", d.dt);
   s.number("rayleigh_fraction", d.rayleigh_fraction);
   if (auto p = s.choice("pouring", {"rain", "cloud"}))
@@ -211,7 +211,6 @@ void read_dem(const Section& s, DemParameters& d) {
   s.number("max_time", d.max_time);
   s.length("skin", d.skin);
   s.number("gravity", d.gravity);
-  s.number("relax_time", d.relax_time);
 }
 
 void read_drop(const Section& s, DropParameters& d) {

@@ -101,10 +101,15 @@ TEST_CASE("analyse reads back a packing and reproduces the packer's porosity", "
 }
 
 TEST_CASE("an unknown method is an input error and writes nothing", "[regression]") {
-  const fs::path dir = scratch_dir() / "bad_method";
-  fs::remove_all(dir);
-  const auto r = run_packbed("--method sph --scene '" + small_scene + "' --out '" + dir.string() + "'");
-  CHECK(r.code == 2);
-  CHECK(r.err.find("--method") != std::string::npos);
-  CHECK_FALSE(fs::exists(dir));
+  // drop+dem (a drop bed relaxed by DEM) was measured, found not worth its cost, and removed.
+  for (const char* method : {"sph", "drop+dem"}) {
+    const fs::path dir = scratch_dir() / "bad_method";
+    fs::remove_all(dir);
+    const auto r = run_packbed(std::string("--method ") + method + " --scene '" + small_scene + "' --out '" +
+                               dir.string() + "'");
+    INFO(method);
+    CHECK(r.code == 2);
+    CHECK(r.err.find("--method") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir));
+  }
 }

@@ -97,9 +97,11 @@ TEST_CASE("sweep grid: ranges and lists of counts", "[unit]") {
       CHECK(e.key() == "--plates");
     }
   }
-  CHECK(parse_method_list("drop,dem", "--method") == std::vector<std::string>{"drop", "dem"});
-  CHECK_THROWS_AS(parse_method_list("drop,mc", "--method"), InputError);
-  CHECK_THROWS_AS(parse_method_list("dem,dem", "--method"), InputError);
+  const std::vector<std::string> allowed{"drop", "dem"};
+  CHECK(parse_method_list("drop,dem", "--method", allowed) == std::vector<std::string>{"drop", "dem"});
+  CHECK_THROWS_AS(parse_method_list("drop,mc", "--method", allowed), InputError);
+  CHECK_THROWS_AS(parse_method_list("dem,dem", "--method", allowed), InputError);
+  CHECK_THROWS_AS(parse_method_list("drop+dem", "--method", allowed), InputError);
 
   const std::vector<SweepJob> jobs = sweep_jobs({0, 1}, {0, 4}, {"drop", "dem"});
   REQUIRE(jobs.size() == 8);
