@@ -396,8 +396,8 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
   Vec3 c = start;
   gather_half_ = -1;
   std::vector<Contact> contacts;
-  std::vector<Vec3> normals;
-  std::vector<double> gaps;
+  std::vector<Vec3>& normals = normals_;
+  std::vector<double>& gaps = gaps_;
 
   bool released = true;  // at the release point nothing is touched: fall at once
   for (;;) {

@@ -94,6 +94,9 @@ class Deposition {
   double gather_half_ = -1.0;
   double gather_r_ = 0.0;
   EventQueue queue_;
+  // contact normals and gaps of the current position (members: no allocation per sphere)
+  std::vector<Vec3> normals_;
+  std::vector<double> gaps_;
   // the current stage's sample positions and velocities, and one obstacle's gap samples
   std::vector<Vec3> sample_x_, sample_v_;
   std::vector<double> g_at_, dg_at_;
