@@ -70,6 +70,9 @@ class Stepper {
   // Insertion id of the sphere in each slot (the identity unless settings.sort_spatially).
   const std::vector<std::int32_t>& ids() const { return id_; }
   const StepperSettings& settings() const { return settings_; }
+  // Threads the next step runs on: settings.threads, fewer for few spheres or processors; not
+  // omp_get_max_threads() (OMP_NUM_THREADS, omp_set_num_threads), which the stepper ignores.
+  int threads_used() const { return team_size(); }
   const WallSet& walls() const { return walls_; }
   void set_gravity(const Vec3& g) { settings_.gravity = g; }
 

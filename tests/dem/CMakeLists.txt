@@ -1,1 +1,1 @@
-packbed_add_test_suite(tests_dem packbed::dem packbed::drop)
+packbed_add_test_suite(tests_dem packbed::dem packbed::drop OpenMP::OpenMP_CXX)
