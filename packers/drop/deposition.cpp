@@ -104,16 +104,6 @@ struct Deposition::Stage {
     const double dx = x - pivot.x(), dy = y - pivot.y();
     return {x, y, pivot.z() + std::sqrt(std::max(0.0, L * L - dx * dx - dy * dy))};
   }
-  Vec3 velocity(double s) const {
-    if (kind == Kind::fall) return -kUp;
-    if (kind == Kind::arc) return arc.velocity(s);
-    const double psi = psi0 + sigma * s;
-    const double x = axis.x() + rho_c * std::cos(psi), y = axis.y() + rho_c * std::sin(psi);
-    const double vx = -sigma * rho_c * std::sin(psi), vy = sigma * rho_c * std::cos(psi);
-    const double dx = x - pivot.x(), dy = y - pivot.y();
-    const double root = std::sqrt(std::max(1e-300, L * L - dx * dx - dy * dy));
-    return {vx, vy, -(dx * vx + dy * vy) / root};
-  }
   // Position and velocity with one evaluation of the trigonometric functions.
   void eval(double s, Vec3& x, Vec3& v) const {
     if (kind == Kind::fall) {
