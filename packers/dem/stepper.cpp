@@ -274,7 +274,8 @@ void Stepper<Model>::kick_drift() {
   const double dt = settings_.dt, half = 0.5 * dt;
   std::vector<ThreadTally>& tally = tally_;
   tally.assign(nt, ThreadTally{});
-  if (block_start_.size() != static_cast<std::size_t>(nt) + 1 || block_start_.back() != n) balance_blocks();  // spheres added
+  // Spheres added since the last rebuild: blocks must cover them before the rebuild that follows.
+  if (block_start_.size() != static_cast<std::size_t>(nt) + 1 || block_start_.back() != n) balance_blocks();
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     double worst = 0.0;

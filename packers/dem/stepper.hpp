@@ -4,11 +4,12 @@
 // The contact law is a template parameter (see contact/contact_model.hpp): no virtual call per contact.
 // Instantiated in stepper.cpp for the compositions packbed uses (HertzHistory).
 //
-// Threads and determinism: a step is two parallel regions (half kick + drift; forces, then sums + half
-// kick), each thread on one block of slots. Each sphere's force is written by the thread that owns its slot only: a pair (i < j) adds
-// its force to i in i's row and stores the reaction on j in the pair's slot; after a barrier j sums
-// the reactions of its incoming pairs in list order. No per-thread buffers to clear or reduce, and the
-// sums come in the same order for any thread count, so runs are bit-identical for 1, 2, ... threads.
+// Threads and determinism: a step is two parallel regions (half kick + drift; forces, then sums +
+// half kick), each thread on one block of slots. Each sphere's force is written by the thread that
+// owns its slot only: a pair (i < j) adds its force to i in i's row and stores the reaction on j in
+// the pair's slot; after a barrier j sums the reactions of its incoming pairs in list order. No
+// per-thread buffers to clear or reduce, and the sums come in the same order for any thread count,
+// so runs are bit-identical for 1, 2, ... threads.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
