@@ -47,7 +47,7 @@ void check_inputs(const Scene& scene, const std::vector<double>& radii, int thre
 }
 
 // dt from the scene (explicit, or a fraction of the Rayleigh time of the smallest sphere), with the
-// under-resolution warning. Shared by pouring and relaxing so both step at the same dt.
+// under-resolution warning.
 void choose_time_step(const Scene& scene, double r_min, DemStats& st) {
   const DemParameters& prm = scene.dem;
   st.rayleigh_time_s = dem::rayleigh_time(r_min, scene.particle_material);
@@ -72,15 +72,13 @@ dem::StepperSettings stepper_settings(const Scene& scene, double dt, double r_mi
   return settings;
 }
 
-// The one stepping loop of the DEM packer, for pouring and relaxing alike: steps up to max_steps;
-// before each step `before_step(s)` may insert spheres and returns whether insertion is complete; once
-// it is, the bed counts as settled when the kinetic energy per sphere and the largest speed stay below
-// the scene's thresholds for dem.settle_hold_time. A hold may only start at or after `hold_from` [s]
-// of stepper time. Progress is reported against `progress_total` [s] of physical time.
+// The stepping loop of the DEM packer: steps up to max_steps; before each step `before_step(s)` may
+// insert spheres and returns whether insertion is complete; once it is, the bed counts as settled when
+// the kinetic energy per sphere and the largest speed stay below the scene's thresholds for
+// dem.settle_hold_time. Progress is reported against `progress_total` [s] of physical time.
 template <class BeforeStep>
 bool step_until_settled(Stepper<HertzHistory>& stepper, const DemParameters& prm, std::int64_t max_steps,
-                        double hold_from, double progress_total, const Progress& progress,
-                        BeforeStep before_step) {
+                        double progress_total, const Progress& progress, BeforeStep before_step) {
   const double dt = stepper.settings().dt;
   const std::int64_t check_steps = std::max<std::int64_t>(1, std::llround(prm.settle_hold_time / dt / 20));
   const std::int64_t progress_steps = 1000;
@@ -88,7 +86,7 @@ bool step_until_settled(Stepper<HertzHistory>& stepper, const DemParameters& prm
   for (std::int64_t s = 0; s < max_steps; ++s) {
     const bool insertion_done = before_step(s);
     stepper.step();
-    if (insertion_done && (s + 1) % check_steps == 0 && stepper.time() >= hold_from - 0.5 * dt) {
+    if (insertion_done && (s + 1) % check_steps == 0) {
       const double ke = stepper.kinetic_energy() / std::max(1, stepper.size());
       const double vmax = stepper.max_speed();
       if (ke < prm.settle_kinetic_energy && vmax < prm.settle_max_velocity) {
@@ -208,7 +206,7 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   bool insertion_done = !rain;
 
   const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / st.dt_s));
-  st.settled = step_until_settled(stepper, prm, max_steps, 0.0, prm.max_time, progress, [&](std::int64_t s) {
+  st.settled = step_until_settled(stepper, prm, max_steps, prm.max_time, progress, [&](std::int64_t s) {
     if (!insertion_done && s % batch_steps == 0) {
       const double target = prm.insertion_rate * (batches + 1) * batch_steps * st.dt_s;
       const std::size_t want = std::min(radii.size(), static_cast<std::size_t>(std::ceil(target)));
@@ -229,43 +227,6 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
                           fmt(stepper.max_speed()) + " m/s)");
   finish(stepper, wall_clock_start, result);
   if (progress) progress(std::llround(prm.max_time * 1e6), std::llround(prm.max_time * 1e6));
-  return result;
-}
-
-DemResult dem_relax(const Scene& scene, const Packing& initial, double relax_time, int threads,
-                    const Progress& progress) {
-  const auto wall_clock_start = std::chrono::steady_clock::now();
-  if (!(relax_time >= 0) || !std::isfinite(relax_time))
-    throw InputError("dem.relax_time", "must be a finite time >= 0 s");
-  const std::vector<double> radii(initial.radii.data(), initial.radii.data() + initial.radii.size());
-  check_inputs(scene, radii, threads);
-  const DemParameters& prm = scene.dem;
-  DemResult result;
-  DemStats& st = result.stats;
-  st.requested = static_cast<std::int64_t>(radii.size());
-
-  const double r_min = *std::min_element(radii.begin(), radii.end());
-  choose_time_step(scene, r_min, st);
-  const double top_z = initial.centres.row(2).maxCoeff();
-  const dem::StepperSettings settings = stepper_settings(scene, st.dt_s, r_min, top_z, threads);
-  const auto pp = dem::hertz_history_params(scene.particle_material, scene.particle_material, scene.particle_particle);
-  const auto pw = dem::hertz_history_params(scene.particle_material, scene.wall_material, scene.particle_wall);
-  Stepper<HertzHistory> stepper(build_walls(scene), pp, pw, settings, static_cast<int>(radii.size()));
-  for (int i = 0; i < static_cast<int>(initial.size()); ++i)
-    stepper.add(initial.centres.col(i), Vec3::Zero(), radii[i], scene.particle_material.density);
-
-  // A bed released at rest has no kinetic energy at t = 0, so the settle criterion would be met at
-  // once; a hold may only start after settle_hold_time, i.e. the earliest stop is 2 x settle_hold_time.
-  const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(relax_time / st.dt_s - 1e-9));
-  const double hold_from = std::min(relax_time, prm.settle_hold_time);
-  st.settled = step_until_settled(stepper, prm, max_steps, hold_from, relax_time, progress,
-                                  [](std::int64_t) { return true; });
-  if (!st.settled && max_steps > 0)
-    st.warnings.push_back("not settled within dem.relax_time = " + fmt(relax_time) +
-                          " s (kinetic energy per sphere " + fmt(stepper.kinetic_energy() / std::max(1, stepper.size())) +
-                          " J, max speed " + fmt(stepper.max_speed()) + " m/s)");
-  finish(stepper, wall_clock_start, result);
-  if (progress) progress(std::llround(relax_time * 1e6), std::llround(relax_time * 1e6));
   return result;
 }
 

@@ -35,15 +35,4 @@ struct DemResult {
 DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int threads,
                    const Progress& progress = {});
 
-// DEM relaxation of an existing packing (e.g. a drop-and-roll bed): every sphere starts at rest where
-// `initial` puts it, and the same stepper (scene walls, materials, dt, skin) runs under gravity for
-// relax_time of physical time, or less when the scene's settle criterion (dem.settle_kinetic_energy and
-// dem.settle_max_velocity held for dem.settle_hold_time) is met; a hold may start only after
-// settle_hold_time of physical time, so the earliest stop is 2 x settle_hold_time. relax_time = 0 returns
-// the input positions unchanged (stats still give the overlaps of the input). stats.settled tells which
-// ended the run; inserted = requested = number of spheres. Throws InputError("dem.relax_time") for a
-// negative or non-finite time, and like dem_pack for bad scene parameters.
-DemResult dem_relax(const Scene& scene, const Packing& initial, double relax_time, int threads,
-                    const Progress& progress = {});
-
 }  // namespace packbed
