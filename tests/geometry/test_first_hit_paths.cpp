@@ -103,6 +103,18 @@ Brute brute_force(const Path& p, Gap&& gap, double tol, int n) {
   return b;
 }
 
+// The fast finder on path p for a gap function of position and velocity (gap_deriv(x, v, dg)).
+template <class GapDeriv>
+double first_entry_along(const Path& p, GapDeriv&& gap_deriv, double tol) {
+  return first_entry(
+      [&](double s, double& dg) {
+        Vec3 x, v;
+        p.eval(s, x, v);
+        return gap_deriv(x, v, dg);
+      },
+      p.s_max, p.samples, tol);
+}
+
 struct Tally {
   int hits = 0, grazes = 0, misses = 0;
 };
@@ -115,13 +127,7 @@ void compare(const Path& p, Gap&& gap, GapDeriv&& gap_deriv, double tol, double 
   if (!(p.s_max > 0)) return;
   const int n = 5000;
   const Brute b = brute_force(p, gap, tol, n);
-  const double got = first_entry(
-      [&](double s, double& dg) {
-        Vec3 x, v;
-        p.eval(s, x, v);
-        return gap_deriv(x, v, dg);
-      },
-      p.s_max, p.samples, tol);
+  const double got = first_entry_along(p, gap_deriv, tol);
   const double step = p.s_max / n;
   if (b.first != kNoHit && b.deepest < -depth) {
     ++tally.hits;
@@ -201,13 +207,7 @@ TEST_CASE("first_entry finds grazing dips between samples on arcs and curves", "
         dg = d.dot(w) / d.norm();
         return d.norm() - L;
       };
-      const double got = first_entry(
-          [&](double s, double& dg) {
-            Vec3 y, w;
-            p.eval(s, y, w);
-            return gap_deriv(y, w, dg);
-          },
-          p.s_max, p.samples, tol);
+      const double got = first_entry_along(p, gap_deriv, tol);
       if (dip > 0) {
         ++trials;
         if (got != kNoHit) ++found;
