@@ -11,6 +11,7 @@ namespace packbed {
 Progress make_progress_bar(const std::string& label, std::int64_t min_total) {
   struct State {
     std::mutex mutex;
+    const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
     std::chrono::steady_clock::time_point last{};
     bool drawn = false, finished = false;
     int logged_tenths = 0;  // without a terminal: the last 10 % step written as a line
@@ -22,9 +23,11 @@ Progress make_progress_bar(const std::string& label, std::int64_t min_total) {
     std::lock_guard<std::mutex> lock(state->mutex);
     if (state->finished) return;
     if (!terminal) {
-      // A log file (a background run, CI) gets one line per 10 %, not carriage returns.
+      // A log file (a background run, CI) gets one line per 10 %, not carriage returns, and only
+      // once the work has taken a second: a quick run stays quiet.
       const int tenths = total > 0 ? static_cast<int>(10 * done / total) : 10;
       if (tenths <= state->logged_tenths) return;
+      if (std::chrono::steady_clock::now() - state->start < std::chrono::seconds(1)) return;
       state->logged_tenths = tenths;
       state->finished = tenths >= 10;
       std::fprintf(stderr, "%s: %d%%\n", label.c_str(), 10 * tenths);
