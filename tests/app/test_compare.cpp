@@ -18,6 +18,7 @@ using namespace packbed;
 using packbed::testing::run_packbed;
 using packbed::testing::scratch_dir;
 using packbed::testing::slurp;
+using packbed::testing::split_csv_line;
 
 namespace {
 
@@ -30,29 +31,6 @@ std::string tiny_scene(const std::string& extra = "") {
                       "[analysis]\nwindow_height = 0.004\nwindow_count = 2\nmc_points = 20000\n"
                    << extra;
   return p.string();
-}
-
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string f;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') f += c, ++i;
-      else if (c == '"') quoted = false;
-      else f += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.push_back(f);
-      f.clear();
-    } else {
-      f += c;
-    }
-  }
-  fields.push_back(f);
-  return fields;
 }
 
 // compare.csv as one map column -> value per row, keyed by method.

@@ -21,6 +21,7 @@ using namespace packbed;
 using packbed::testing::run_packbed;
 using packbed::testing::scratch_dir;
 using packbed::testing::slurp;
+using packbed::testing::split_csv_line;
 
 namespace {
 
@@ -45,19 +46,7 @@ std::vector<std::string> without_timing(const std::string& csv) {
   std::vector<std::string> out;
   const std::vector<std::string> rows = lines(csv);
   for (const std::string& row : rows) {
-    std::vector<std::string> f;
-    std::string cur;
-    bool q = false;
-    for (char c : row) {
-      if (c == '"') q = !q;
-      if (c == ',' && !q) {
-        f.push_back(cur);
-        cur.clear();
-      } else {
-        cur += c;
-      }
-    }
-    f.push_back(cur);
+    std::vector<std::string> f = split_csv_line(row);
     REQUIRE(f.size() == 21);
     f[17] = f[18] = "";
     std::string joined;
