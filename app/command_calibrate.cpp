@@ -44,6 +44,8 @@ std::pair<double, double> parse_bracket(const std::string& text) {
 void run_calibrate(const CalibrateOptions& o) {
   if (o.param != "friction")
     throw InputError("--param", "unknown parameter '" + o.param + "' (valid: friction, the particle-particle friction)");
+  if (o.scene.friction)
+    throw InputError("--friction", "calibrate varies the particle-particle friction itself; give its range with --bracket");
   if (!(o.target > 0 && o.target < 1)) throw InputError("--target-porosity", "must lie in (0, 1)");
   if (!(o.tolerance > 0)) throw InputError("--tolerance", "must be positive");
   if (o.max_runs < 2) throw InputError("--max-runs", "must be at least 2 (the two bracket ends)");

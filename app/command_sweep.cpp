@@ -53,14 +53,16 @@ nlohmann::json arguments_json(const SweepOptions& o, const std::vector<std::opti
           {"particles", opt(s.particles)},
           {"fill_height", opt(s.fill_height)},
           {"material", opt(s.material)},
+          {"friction", opt(s.friction)},
           {"wall_friction", opt(s.wall_friction)},
           {"wall_thickness", opt(s.wall_thickness)},
           {"seed", opt(s.seed)}};
 }
 
+// A key missing from the saved side equals null: sweeps saved before an option existed still resume.
 std::string first_difference(const nlohmann::json& saved, const nlohmann::json& now) {
   for (auto it = now.begin(); it != now.end(); ++it)
-    if (!saved.contains(it.key()) || saved.at(it.key()) != it.value())
+    if (saved.contains(it.key()) ? saved.at(it.key()) != it.value() : !it.value().is_null())
       return it.key() + " was " + (saved.contains(it.key()) ? saved.at(it.key()).dump() : std::string("absent")) +
              ", now " + it.value().dump();
   for (auto it = saved.begin(); it != saved.end(); ++it)
@@ -279,6 +281,7 @@ void add_sweep_command(CLI::App& app) {
   sweep->add_option("--particle-diameter", s.particle_diameter, "monodisperse particles of this diameter [m]");
   sweep->add_option("--fill-height", s.fill_height, "fill the bed to this height [m]");
   sweep->add_option("--material", s.material, "material of particles and walls: glass or polypropylene");
+  sweep->add_option("--friction", s.friction, "particle-particle friction coefficient (e.g. from calibrate)");
   sweep->add_option("--wall-friction", s.wall_friction, "particle-wall friction coefficient");
   sweep->add_option("--wall-thickness", s.wall_thickness, "thickness of inserts and plates [m]");
   sweep->add_option("--threads", o->threads, "designs packed at once (0 = all cores); each run is single-threaded")

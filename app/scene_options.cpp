@@ -25,6 +25,7 @@ void add_scene_options(CLI::App& app, SceneOptions& o) {
   app.add_option("--particles", o.particles, "number of particles");
   app.add_option("--fill-height", o.fill_height, "fill the bed to this height [m]");
   app.add_option("--material", o.material, "material of particles and walls: glass or polypropylene");
+  app.add_option("--friction", o.friction, "particle-particle friction coefficient (e.g. from calibrate)");
   app.add_option("--wall-friction", o.wall_friction, "particle-wall friction coefficient");
   app.add_option("--wall-thickness", o.wall_thickness, "thickness of inserts and plates [m]");
   app.add_option("--seed", o.seed, "random seed");
@@ -79,6 +80,7 @@ Scene scene_from_options(const SceneOptions& o) {
     s.particle_material = s.wall_material = set->material;
     s.particle_particle = s.particle_wall = set->contact;
   }
+  if (o.friction) s.particle_particle.friction = *o.friction;
   if (o.wall_friction) s.particle_wall.friction = *o.wall_friction;
   if (o.wall_thickness) s.inserts.thickness = s.plates.thickness = *o.wall_thickness;
   if (o.seed) s.seed = *o.seed;

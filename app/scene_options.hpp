@@ -14,7 +14,8 @@ struct SceneOptions {
   std::string scene_file;  // --scene FILE
   std::string preset;      // --preset NAME; neither: "default"
   std::optional<int> inserts, plates;
-  std::optional<double> container_diameter, particle_diameter, fill_height, wall_friction, wall_thickness;
+  std::optional<double> container_diameter, particle_diameter, fill_height, friction, wall_friction,
+      wall_thickness;
   std::optional<std::int64_t> particles;
   std::optional<std::string> material;
   std::optional<std::uint64_t> seed;

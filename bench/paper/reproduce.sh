@@ -4,9 +4,11 @@
 #
 #   bench/paper/reproduce.sh [--methods drop|dem|drop,dem] [--build DIR] [--out DIR] [--reference DIR]
 #                            [--particles N] [--only validation|systems] [--dod 3.5,4.2] [--threads N]
+#                            [--friction MU]
 #
 # --dod limits the 22 mm validation to those D/d values (the small beds, for dem).
 # --threads is passed to each validation run (default 0 = all cores).
+# --friction sets the particle-particle friction of every run (e.g. the value `packbed calibrate` found).
 # --only tables rebuilds the Markdown tables from the CSVs already in --out, packing nothing.
 #
 # drop runs the full beds of the paper (40,000 spheres, 120 mm) in seconds. dem of 40,000 spheres takes
@@ -24,6 +26,7 @@ particles=""
 only=all
 dods=""
 threads=0
+friction_args=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --methods) methods=$2; shift 2 ;;
@@ -34,7 +37,8 @@ while [[ $# -gt 0 ]]; do
     --only) only=$2; shift 2 ;;
     --dod) dods=",$2,"; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --friction) friction_args=(--friction "$2"); shift 2 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "reproduce.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -66,7 +70,7 @@ validation() {
       local fill=(--fill-height 0.1)
       [[ -n "$particles" ]] && fill=(--particles "$particles")
       "$packbed" --method "$m" --preset a --inserts 0 --container-diameter 0.022 --particle-diameter "$d" \
-        --material polypropylene "${fill[@]}" --threads "$threads" --out "$dir" > "$dir.log" 2>&1 || {
+        --material polypropylene "${fill[@]}" "${friction_args[@]}" --threads "$threads" --out "$dir" > "$dir.log" 2>&1 || {
         echo "$m,$dod,$d,,,,failed" >> "$csv"; continue; }
       awk -v m="$m" -v dod="$dod" -v d="$d" '
         /spheres packed in/ { n = $3; t = $(NF - 1) }
@@ -102,7 +106,7 @@ validation_table() {
 # --- systems a-c: 120 mm cylinder, 0-7 volume-less concentric inserts -------------------------------
 systems() {
   for sys in a b c; do
-    "$packbed" sweep --preset "$sys" --inserts 0..7 --method "$methods" "${count_args[@]}" \
+    "$packbed" sweep --preset "$sys" --inserts 0..7 --method "$methods" "${count_args[@]}" "${friction_args[@]}" \
       --out "$out/system_$sys" > "$out/system_$sys.log"
   done
   systems_table

@@ -166,7 +166,7 @@ TEST_CASE("check echoes a re-loadable resolved scene and writes it with --out", 
 
 TEST_CASE("command-line overrides reach the resolved scene", "[unit]") {
   const Run r = run("check --preset b --inserts 2 --particles 100 --fill-height 0.02 --material polypropylene "
-                    "--wall-friction 0.5 --wall-thickness 0.001 --container-diameter 0.1 --seed 9 "
+                    "--friction 0.11 --wall-friction 0.5 --wall-thickness 0.001 --container-diameter 0.1 --seed 9 "
                     "--particle-diameter 0.002");
   REQUIRE(r.code == 0);
   const packbed::Scene s = packbed::parse_scene_toml(r.out, "stdout");
@@ -181,7 +181,7 @@ TEST_CASE("command-line overrides reach the resolved scene", "[unit]") {
   CHECK(*s.amount.fill_height == 0.02);
   CHECK(s.particle_material.name == "polypropylene");
   CHECK(s.wall_material.poisson_ratio == 0.42);
-  CHECK(s.particle_particle.friction == 0.36);
+  CHECK(s.particle_particle.friction == 0.11);  // --friction after --material
   CHECK(s.particle_wall.friction == 0.5);
   CHECK(s.particle_wall.restitution == 0.66);
 }

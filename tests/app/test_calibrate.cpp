@@ -112,7 +112,10 @@ TEST_CASE("packbed calibrate: bad options are input errors before any DEM run", 
   const auto m = run_packbed(base + "--target-porosity 0.4 --param friction --max-runs 1");
   CHECK(m.code == 2);
   CHECK(m.err.find("--max-runs") != std::string::npos);
-  for (const auto* r : {&p, &b, &t, &m}) CHECK(r->out.find("run") == std::string::npos);  // nothing packed
+  const auto f = run_packbed(base + "--target-porosity 0.4 --param friction --friction 0.3");
+  CHECK(f.code == 2);
+  CHECK(f.err.find("--friction") != std::string::npos);
+  for (const auto* r : {&p, &b, &t, &m, &f}) CHECK(r->out.find("run") == std::string::npos);  // nothing packed
 }
 
 TEST_CASE("packbed calibrate: an unreachable target stops after the two bracket ends", "[slow]") {

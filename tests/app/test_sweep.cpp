@@ -208,6 +208,18 @@ TEST_CASE("packbed sweep resumes: only the missing design is packed and the tabl
   CHECK(third.code == 0);
   CHECK(third.err.find("0 to pack") != std::string::npos);
 
+  // A directory saved before an option existed (no "friction" key) still resumes while it is unset.
+  nlohmann::json saved_args = nlohmann::json::parse(slurp(b / "sweep_args.json"));
+  REQUIRE(saved_args.contains("friction"));
+  saved_args.erase("friction");
+  std::ofstream(b / "sweep_args.json") << saved_args.dump(2);
+  const auto older = run_packbed(grid + " --out '" + b.string() + "'");
+  CHECK(older.code == 0);
+  CHECK(older.err.find("0 to pack") != std::string::npos);
+  const auto refricted = run_packbed(grid + " --friction 0.3 --out '" + b.string() + "'");
+  CHECK(refricted.code == 2);
+  CHECK(refricted.err.find("friction was absent") != std::string::npos);
+
   // Other arguments in the same directory: refused, naming --out and what differs, nothing changed.
   const auto other = run_packbed("sweep --scene '" + scene + "' --inserts 0..2 --plates 0,4 --out '" + b.string() + "'");
   CHECK(other.code == 2);
