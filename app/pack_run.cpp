@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/input_error.hpp"
+#include "core/joined.hpp"
 #include "core/output_dir.hpp"
 #include "core/packing_io.hpp"
 #include "core/scene_echo.hpp"
@@ -73,7 +74,7 @@ PackRun pack_and_analyse(const Scene& scene, const std::string& method, int thre
     run.method_report = dem_json(result.stats);
     run.method_report["per_particle_step_s"] = result.stats.per_particle_step_s;
   } else {
-    throw InputError("--method", "unknown method '" + method + "' (valid: drop, dem)");
+    throw InputError("--method", "unknown method '" + method + "' (valid: " + joined(packing_methods()) + ")");
   }
   run.pack_s = seconds_since(start);
   const auto analyse_start = std::chrono::steady_clock::now();

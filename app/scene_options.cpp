@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/input_error.hpp"
+#include "core/joined.hpp"
 #include "core/material_library.hpp"
 #include "core/presets.hpp"
 #include "core/scene_file.hpp"
@@ -73,9 +74,7 @@ Scene scene_from_options(const SceneOptions& o) {
   if (o.material) {
     const std::optional<MaterialSet> set = find_material(*o.material);
     if (!set) {
-      std::string names;
-      for (const std::string& n : material_names()) names += (names.empty() ? "" : ", ") + n;
-      throw InputError("--material", "unknown material '" + *o.material + "' (known: " + names + ")");
+      throw InputError("--material", "unknown material '" + *o.material + "' (known: " + joined(material_names()) + ")");
     }
     s.particle_material = s.wall_material = set->material;
     s.particle_particle = s.particle_wall = set->contact;
@@ -103,10 +102,8 @@ void check_cells(Scene& s) {
   }
   const std::vector<std::string> empty = inaccessible_cells(cells, d_min / 2);
   if (!empty.empty()) {
-    std::string list;
-    for (const std::string& n : empty) list += (list.empty() ? "" : ", ") + n;
     s.warnings.push_back(std::to_string(empty.size()) + " of " + std::to_string(cells.size()) +
-                         " cells admit no particle and stay empty: " + list);
+                         " cells admit no particle and stay empty: " + joined(empty));
   }
 }
 

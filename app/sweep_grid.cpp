@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "core/joined.hpp"
 
 namespace packbed {
 namespace {
@@ -40,8 +41,7 @@ std::vector<int> parse_count_set(const std::string& text, const std::string& key
 
 std::vector<std::string> parse_method_list(const std::string& text, const std::string& key,
                                            const std::vector<std::string>& allowed) {
-  std::string valid;
-  for (const std::string& name : allowed) valid += (valid.empty() ? "" : ", ") + name;
+  const std::string valid = joined(allowed);
   std::vector<std::string> methods;
   std::stringstream in(text);
   std::string item;

@@ -1,6 +1,7 @@
 #include "core/presets.hpp"
 
 #include "core/input_error.hpp"
+#include "core/joined.hpp"
 #include "core/material_library.hpp"
 
 namespace packbed {
@@ -17,9 +18,7 @@ std::vector<std::string> preset_names() { return {"a", "b", "c", "d", "e", "f", 
 Scene preset_scene(const std::string& name, std::optional<int> inserts, std::optional<int> plates) {
   const std::string sys = name == "default" ? "b" : name;
   if (sys.size() != 1 || sys[0] < 'a' || sys[0] > 'g') {
-    std::string valid;
-    for (const std::string& n : preset_names()) valid += (valid.empty() ? "" : ", ") + n;
-    throw InputError("--preset", "unknown preset '" + name + "' (valid: " + valid + ")");
+    throw InputError("--preset", "unknown preset '" + name + "' (valid: " + joined(preset_names()) + ")");
   }
   const char c = sys[0];
   const bool has_inserts = c != 'f', has_plates = c == 'f' || c == 'g';

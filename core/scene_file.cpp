@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "core/input_error.hpp"
+#include "core/joined.hpp"
 #include "core/material_library.hpp"
 
 namespace packbed {
@@ -137,9 +138,7 @@ void read_material(const Section& s, Material& m) {
   if (const std::optional<std::string> lib = s.string("material")) {
     const std::optional<MaterialSet> set = find_material(*lib);
     if (!set) {
-      std::string names;
-      for (const std::string& n : material_names()) names += (names.empty() ? "" : ", ") + n;
-      throw InputError(s.key("material"), "unknown material '" + *lib + "' (known: " + names + ")");
+      throw InputError(s.key("material"), "unknown material '" + *lib + "' (known: " + joined(material_names()) + ")");
     }
     m = set->material;
   }
