@@ -100,7 +100,7 @@ std::string to_toml(const Scene& s) {
   o << "\n[dem]\ndt = " << format_double(d.dt) << "  # s; 0 = rayleigh_fraction x Rayleigh time\nrayleigh_fraction = " << format_double(d.rayleigh_fraction)
     << "\npouring = \"" << pouring_name(d.pouring) << "\"\ninsertion_rate = " << format_double(d.insertion_rate)
     << "\ninsertion_z_min = " << format_double(d.insertion_z_min)
-    << "\ninsertion_z_max = " << format_double(d.insertion_z_max) << "  # both 0 = above the expected bed"
+    << "\ninsertion_z_max = " << format_double(d.insertion_z_max) << "  # both 0 = automatic (rain: above the expected bed; cloud: sized for the pool)"
     << "\ninitial_velocity = " << format_double(d.initial_velocity)
     << "\nsettle_kinetic_energy = " << format_double(d.settle_kinetic_energy)
     << "\nsettle_max_velocity = " << format_double(d.settle_max_velocity)

@@ -220,7 +220,14 @@ void resolve_dem(Scene& s) {
     s.warnings.push_back("dem.dt = " + num(d.dt) + " s exceeds 0.2 x Rayleigh time (" + num(0.2 * t_rayleigh) + " s)");
   if (d.skin == 0) d.skin = 0.25 * d_min;
 
-  if (d.insertion_z_min == 0 && d.insertion_z_max == 0) {
+  const bool auto_slab = d.insertion_z_min == 0 && d.insertion_z_max == 0;
+  if (auto_slab && d.pouring == DemParameters::Pouring::cloud) {
+    // The packer sizes the cloud from the pool it draws (dem::insertion_slab) and reports the slab.
+    s.assumptions.push_back("dem cloud: every particle is inserted at once into a dilute slab from the floor up, "
+                            "sized by the packer for the pool (the run reports the slab)");
+    return;
+  }
+  if (auto_slab) {
     // Rain from above the expected bed top (porosity 0.45, on the loose side, over the free area).
     const double bed = s.amount.fill_height
                            ? *s.amount.fill_height

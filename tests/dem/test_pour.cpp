@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/input_error.hpp"
+#include "core/scene_resolve.hpp"
 #include "geometry/wall.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/dem/dem_packer.hpp"
@@ -127,6 +128,24 @@ TEST_CASE("Cloud insertion that cannot place the whole pool says so", "[unit]") 
   for (const auto& w : r.stats.warnings) said = said || w.find("placed") != std::string::npos;
   CHECK(said);
   CHECK_FALSE(r.stats.settled);
+}
+
+TEST_CASE("A resolved cloud scene gets a slab that holds the whole pool", "[unit]") {
+  // 1,500 spheres of 2 mm in a 25 mm tube: a rain slab (ten diameters) could hold them only at a
+  // packing fraction of 0.64, so the cloud must be sized for the pool, not given the rain's slab.
+  Scene raw;
+  raw.container.diameter = 0.025;
+  raw.container.height = 0.1;
+  raw.sizes.classes = {{2e-3, 1.0}};
+  raw.amount.count = 1500;
+  raw.dem.pouring = DemParameters::Pouring::cloud;
+  raw.dem.max_time = 2e-3;  // insertion only
+  const Scene scene = resolve(raw);
+  const DemResult r = dem_pack(scene, std::vector<double>(1500, 1e-3), 1);
+  CHECK(r.stats.inserted == 1500);
+  for (const auto& w : r.stats.warnings) CHECK(w.find("placed") == std::string::npos);
+  CHECK(r.stats.insertion_z_max - r.stats.insertion_z_min > 0.05);  // dilute: several times the bed
+  check_contained(scene, r);
 }
 
 TEST_CASE("dem_pack rejects bad parameters with the key named", "[unit]") {
