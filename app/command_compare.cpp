@@ -6,6 +6,8 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "app/commands.hpp"
@@ -41,6 +43,11 @@ std::string liggghts_skip_note() {
   return "";
 }
 
+// LIGGGHTS ran but gave no packing: the other methods' results are still written.
+struct LiggghtsFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // The exported deck run by the installed LIGGGHTS (one process) in a scratch directory, its final dump
 // read back and analysed like our own packings. The deck directory is returned for the output.
 PackRun run_liggghts(const Scene& scene, const fs::path& deck_dir) {
@@ -55,7 +62,10 @@ PackRun run_liggghts(const Scene& scene, const fs::path& deck_dir) {
   const int status = std::system(command.c_str());
   run.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (status != 0 || !fs::exists(deck_dir / "packing.dump"))
-    throw std::runtime_error("liggghts failed on the exported deck (see " + (deck_dir / "log.liggghts").string() + ")");
+    throw LiggghtsFailed("failed: liggghts " +
+                         (status != 0 ? "exited with status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1)
+                                      : std::string("wrote no packing.dump")) +
+                         " (its output: liggghts/deck/liggghts.out)");
   run.packing = read_packing((deck_dir / "packing.dump").string());
   run.method_report = {{"deck", "in.packbed"}, {"program", "liggghts"}};
   const auto analyse_start = std::chrono::steady_clock::now();
@@ -125,8 +135,13 @@ void add_compare_command(CLI::App& app) {
         }
         deck = fs::temp_directory_path() / ("packbed_liggghts_" + std::to_string(::getpid()));
         std::cerr << "packbed: compare: running the exported deck with liggghts in " << deck.string() << "\n";
-        runs.push_back(run_liggghts(scene, deck));
-        entries.push_back(compare_entry(runs.back()));
+        try {
+          runs.push_back(run_liggghts(scene, deck));
+          entries.push_back(compare_entry(runs.back()));
+        } catch (const LiggghtsFailed& e) {
+          std::cerr << "packbed: compare: " << e.what() << "\n";
+          entries.push_back(skipped_entry(method, e.what()));
+        }
         continue;
       }
       std::cerr << "packbed: compare: packing with " << method << "\n";
@@ -156,6 +171,7 @@ void add_compare_command(CLI::App& app) {
     created.keep = true;
     if (!deck.empty()) {  // keep the deck and LIGGGHTS' log beside the run, drop the scratch copy
       std::error_code ec;
+      fs::create_directories(fs::path(options->out) / "liggghts", ec);  // also when liggghts failed
       fs::copy(deck, fs::path(options->out) / "liggghts" / "deck", fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
       fs::remove_all(deck, ec);
     }

@@ -14,8 +14,17 @@
 namespace packbed {
 namespace {
 
-// LIGGGHTS wants prime seeds above 10000.
+// LIGGGHTS wants prime seeds above 10000 (it aborts on any other).
 constexpr long kSeeds[] = {15485863, 32452843, 49979687, 67867967, 86028121, 104395301};
+
+// The smallest prime >= n (n > 2), by trial division: a handful of 8-digit numbers per deck.
+long next_prime(long n) {
+  for (;; ++n) {
+    bool prime = n % 2 != 0;
+    for (long f = 3; prime && f * f <= n; f += 2) prime = n % f != 0;
+    if (prime) return n;
+  }
+}
 // DESIGN notes: plate meshes meeting in one vertex on the axis made LIGGGHTS abort silently.
 constexpr double kPlateAxisGap = 0.5e-3;
 
@@ -205,7 +214,7 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
   for (double w : mass_fractions) total += w;
   deck << "\n# Particles: " << radii.size() << " spheres.\n";
   for (std::size_t k = 0; k < diameters.size(); ++k)
-    deck << "fix pts" << k + 1 << " all particletemplate/sphere " << kSeeds[k % 6] + 2 * k << " atom_type 1 density constant "
+    deck << "fix pts" << k + 1 << " all particletemplate/sphere " << next_prime(kSeeds[k % 6] + 2 * k) << " atom_type 1 density constant "
          << num(scene.particle_material.density) << " radius constant " << num(diameters[k] / 2) << "\n";
   deck << "fix pdd1 all particledistribution/discrete " << kSeeds[1] << " " << diameters.size();
   for (std::size_t k = 0; k < diameters.size(); ++k) deck << " pts" << k + 1 << " " << num(mass_fractions[k] / total);

@@ -189,3 +189,26 @@ TEST_CASE("packbed compare with liggghts: run from the exported deck when instal
           Approx(std::stod(lig["porosity_mean"]) - std::stod(rows["drop"]["porosity_mean"])));
   }
 }
+
+TEST_CASE("packbed compare: a liggghts that fails is noted and the other methods are still written", "[regression]") {
+  // A stand-in `liggghts` first on PATH that exits with status 3 and writes nothing.
+  const fs::path bin = scratch_dir() / "failing_liggghts";
+  fs::create_directories(bin);
+  std::ofstream(bin / "liggghts") << "#!/bin/sh\necho 'ERROR: stand-in' \nexit 3\n";
+  fs::permissions(bin / "liggghts", fs::perms::owner_all);
+  const std::string old_path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  setenv("PATH", (bin.string() + ":" + old_path).c_str(), 1);
+  const fs::path dir = scratch_dir() / "compare_liggghts_fails";
+  fs::remove_all(dir);
+  const auto r = run_packbed("compare --scene '" + tiny_scene() + "' --methods drop,liggghts --out '" + dir.string() + "'");
+  setenv("PATH", old_path.c_str(), 1);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.err.find("exited with status 3") != std::string::npos);
+  auto rows = read_table(dir / "compare.csv");
+  CHECK(rows["drop"]["status"] == "ran");
+  CHECK(rows["liggghts"]["status"] == "skipped");
+  CHECK(rows["liggghts"]["note"].find("exited with status 3") != std::string::npos);
+  CHECK(fs::exists(dir / "drop" / "report.json"));
+  CHECK(slurp(dir / "liggghts" / "deck" / "liggghts.out").find("ERROR: stand-in") != std::string::npos);
+}

@@ -1,9 +1,11 @@
 // The LIGGGHTS bridge: deck contents, STL meshes, insertion cells; running it needs LIGGGHTS ([slow]).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -69,6 +71,34 @@ TEST_CASE("LIGGGHTS deck: materials, walls, meshes, insertion and dump", "[unit]
   // Plates start off the axis.
   const std::string stl = slurp(dir + "/plate1.stl");
   CHECK(stl.find("vertex 0.0005 0 0") != std::string::npos);
+}
+
+TEST_CASE("LIGGGHTS deck: every random seed is a distinct prime above 10000", "[unit]") {
+  // LIGGGHTS aborts on any other seed; a polydisperse pool needs one template seed per class.
+  Scene scene = deck_scene(0.0, DemParameters::Pouring::rain);
+  scene.sizes.classes = {{2e-3, 0.1}, {2.2e-3, 0.2}, {2.4e-3, 0.4}, {2.6e-3, 0.2}, {2.8e-3, 0.05}, {3e-3, 0.03},
+                         {3.2e-3, 0.02}};
+  const std::string dir = fresh_dir("seeds");
+  write_liggghts_deck(scene, std::vector<double>(200, 1e-3), dir);
+  std::istringstream deck(slurp(dir + "/in.packbed"));
+  std::vector<long> seeds;
+  for (std::string line; std::getline(deck, line);) {
+    std::istringstream words(line);
+    std::vector<std::string> w{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+    for (std::size_t k = 0; k + 1 < w.size(); ++k)
+      if (w[k] == "particletemplate/sphere" || w[k] == "particledistribution/discrete" || w[k] == "seed")
+        seeds.push_back(std::stol(w[k + 1]));
+  }
+  REQUIRE(seeds.size() == 7 + 2);  // templates, the distribution, the insertion
+  for (long n : seeds) {
+    INFO(n);
+    CHECK(n > 10000);
+    bool prime = n % 2 != 0;
+    for (long f = 3; prime && f * f <= n; f += 2) prime = n % f != 0;
+    CHECK(prime);
+  }
+  std::sort(seeds.begin(), seeds.end());
+  CHECK(std::adjacent_find(seeds.begin(), seeds.end()) == seeds.end());
 }
 
 TEST_CASE("LIGGGHTS deck: thick walls become closed meshes", "[unit]") {
