@@ -275,15 +275,7 @@ void add_sweep_command(CLI::App& app) {
   sweep->add_option("--inserts", o->inserts, "insert counts: a range 0..7, a list 0,3,6, or both");
   sweep->add_option("--plates", o->plates, "plate counts: a range or a list, e.g. 0,4,8,16");
   sweep->add_option("--method", o->methods, "drop, dem or a comma list (default drop)");
-  sweep->add_option("--particles", s.particles, "number of particles per design");
-  sweep->add_option("--seed", s.seed, "random seed (the same for every design)");
-  sweep->add_option("--container-diameter", s.container_diameter, "container inner diameter [m]");
-  sweep->add_option("--particle-diameter", s.particle_diameter, "monodisperse particles of this diameter [m]");
-  sweep->add_option("--fill-height", s.fill_height, "fill the bed to this height [m]");
-  sweep->add_option("--material", s.material, "material of particles and walls: glass or polypropylene");
-  sweep->add_option("--friction", s.friction, "particle-particle friction coefficient (e.g. from calibrate)");
-  sweep->add_option("--wall-friction", s.wall_friction, "particle-wall friction coefficient");
-  sweep->add_option("--wall-thickness", s.wall_thickness, "thickness of inserts and plates [m]");
+  add_scene_overrides(*sweep, s);
   sweep->add_option("--threads", o->threads, "designs packed at once (0 = all cores); each run is single-threaded")
       ->check(CLI::NonNegativeNumber);
   sweep->add_option("--out", o->out, "directory for sweep.csv/.md/.json/.svg and the per-design records")->required();

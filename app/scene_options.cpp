@@ -21,6 +21,10 @@ void add_scene_options(CLI::App& app, SceneOptions& o) {
   preset->excludes(scene);
   app.add_option("--inserts", o.inserts, "number of concentric inserts");
   app.add_option("--plates", o.plates, "number of radial plates");
+  add_scene_overrides(app, o);
+}
+
+void add_scene_overrides(CLI::App& app, SceneOptions& o) {
   app.add_option("--container-diameter", o.container_diameter, "container inner diameter [m]");
   app.add_option("--particle-diameter", o.particle_diameter, "monodisperse particles of this diameter [m]");
   app.add_option("--particles", o.particles, "number of particles");
@@ -72,12 +76,9 @@ Scene scene_from_options(const SceneOptions& o) {
     s.amount.fill_height = o.fill_height;
   }
   if (o.material) {
-    const std::optional<MaterialSet> set = find_material(*o.material);
-    if (!set) {
-      throw InputError("--material", "unknown material '" + *o.material + "' (known: " + joined(material_names()) + ")");
-    }
-    s.particle_material = s.wall_material = set->material;
-    s.particle_particle = s.particle_wall = set->contact;
+    const MaterialSet set = material_named(*o.material, "--material");
+    s.particle_material = s.wall_material = set.material;
+    s.particle_particle = s.particle_wall = set.contact;
   }
   if (o.friction) s.particle_particle.friction = *o.friction;
   if (o.wall_friction) s.particle_wall.friction = *o.wall_friction;

@@ -23,6 +23,10 @@ struct SceneOptions {
 
 void add_scene_options(CLI::App& app, SceneOptions& options);
 
+// The overrides alone (--container-diameter ... --seed), for a command that sets the scene choice and
+// the wall counts its own way (sweep).
+void add_scene_overrides(CLI::App& app, SceneOptions& options);
+
 // The raw scene: the preset or the file, then the command-line overrides (not yet resolved).
 Scene scene_from_options(const SceneOptions& options);
 

@@ -1,5 +1,8 @@
 #include "core/material_library.hpp"
 
+#include "core/input_error.hpp"
+#include "core/joined.hpp"
+
 namespace packbed {
 namespace {
 
@@ -24,6 +27,12 @@ std::vector<std::string> material_names() {
   std::vector<std::string> names;
   for (const MaterialSet& s : library()) names.push_back(s.material.name);
   return names;
+}
+
+MaterialSet material_named(const std::string& name, const std::string& key) {
+  const std::optional<MaterialSet> set = find_material(name);
+  if (!set) throw InputError(key, "unknown material '" + name + "' (known: " + joined(material_names()) + ")");
+  return *set;
 }
 
 }  // namespace packbed

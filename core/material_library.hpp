@@ -18,4 +18,7 @@ struct MaterialSet {
 std::optional<MaterialSet> find_material(const std::string& name);
 std::vector<std::string> material_names();
 
+// find_material, or InputError(key, "unknown material ... (known: ...)") for an unknown name.
+MaterialSet material_named(const std::string& name, const std::string& key);
+
 }  // namespace packbed

@@ -8,7 +8,6 @@
 #include <toml++/toml.h>
 
 #include "core/input_error.hpp"
-#include "core/joined.hpp"
 #include "core/material_library.hpp"
 
 namespace packbed {
@@ -135,13 +134,7 @@ class Section {
 
 void read_material(const Section& s, Material& m) {
   s.only({"material", "name", "youngs_modulus", "poisson_ratio", "density"});
-  if (const std::optional<std::string> lib = s.string("material")) {
-    const std::optional<MaterialSet> set = find_material(*lib);
-    if (!set) {
-      throw InputError(s.key("material"), "unknown material '" + *lib + "' (known: " + joined(material_names()) + ")");
-    }
-    m = set->material;
-  }
+  if (const std::optional<std::string> lib = s.string("material")) m = material_named(*lib, s.key("material")).material;
   if (const std::optional<std::string> name = s.string("name")) m.name = *name;
   s.number("youngs_modulus", m.youngs_modulus);
   s.number("poisson_ratio", m.poisson_ratio);

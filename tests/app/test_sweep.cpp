@@ -216,9 +216,9 @@ TEST_CASE("packbed sweep resumes: only the missing design is packed and the tabl
   const auto older = run_packbed(grid + " --out '" + b.string() + "'");
   CHECK(older.code == 0);
   CHECK(older.err.find("0 to pack") != std::string::npos);
-  const auto refricted = run_packbed(grid + " --friction 0.3 --out '" + b.string() + "'");
-  CHECK(refricted.code == 2);
-  CHECK(refricted.err.find("friction was absent") != std::string::npos);
+  const auto with_friction = run_packbed(grid + " --friction 0.3 --out '" + b.string() + "'");
+  CHECK(with_friction.code == 2);
+  CHECK(with_friction.err.find("friction was absent") != std::string::npos);
 
   // Other arguments in the same directory: refused, naming --out and what differs, nothing changed.
   const auto other = run_packbed("sweep --scene '" + scene + "' --inserts 0..2 --plates 0,4 --out '" + b.string() + "'");
