@@ -13,6 +13,7 @@
 #include "core/size_distribution.hpp"
 #include "packers/dem/dem_packer.hpp"
 #include "packers/drop/drop_packer.hpp"
+#include "packers/rigid/rigid_packer.hpp"
 
 namespace packbed {
 namespace {
@@ -44,15 +45,40 @@ nlohmann::json dem_json(const DemStats& s) {
           {"warnings", s.warnings}};
 }
 
+nlohmann::json rigid_json(const RigidStats& s) {
+  return {{"steps", s.steps},
+          {"dt_s", s.dt_s},
+          {"physical_time_s", s.physical_time_s},
+          {"mean_sweeps_per_step", s.mean_sweeps_per_step},
+          {"unconverged_steps", s.unconverged_steps},
+          {"mean_awake_fraction", s.mean_awake_fraction},
+          {"mean_contacts_per_step", s.mean_contacts_per_step},
+          {"sleeps", s.sleeps},
+          {"wakes", s.wakes},
+          {"asleep_at_end", s.asleep_at_end},
+          {"max_overlap_rel_run", s.max_overlap_rel_run},
+          {"final_max_overlap_rel", s.final_max_overlap_rel},
+          {"final_kinetic_energy_j", s.final_kinetic_energy},
+          {"settled", s.settled},
+          {"inserted", s.inserted},
+          {"requested", s.requested},
+          {"threads_used", 1},
+          {"sleep_speed_m_s", s.sleep_speed},
+          {"sleep_time_s", s.sleep_time},
+          {"wake_speed_m_s", s.wake_speed},
+          {"bounce_threshold_m_s", s.bounce_threshold},
+          {"warnings", s.warnings}};
+}
+
 }  // namespace
 
 const std::vector<std::string>& packing_methods() {
-  static const std::vector<std::string> methods{"drop", "dem"};
+  static const std::vector<std::string> methods{"drop", "dem", "rigid"};
   return methods;
 }
 
 const std::vector<std::string>& compare_methods() {
-  static const std::vector<std::string> methods{"drop", "dem", "liggghts"};
+  static const std::vector<std::string> methods{"drop", "dem", "rigid", "liggghts"};
   return methods;
 }
 
@@ -73,6 +99,10 @@ PackRun pack_and_analyse(const Scene& scene, const std::string& method, int thre
     run.packing = std::move(result.packing);
     run.method_report = dem_json(result.stats);
     run.method_report["per_particle_step_s"] = result.stats.per_particle_step_s;
+  } else if (method == "rigid") {
+    RigidResult result = rigid_pack(scene, radii, run.threads, progress);
+    run.packing = std::move(result.packing);
+    run.method_report = rigid_json(result.stats);
   } else {
     throw InputError("--method", "unknown method '" + method + "' (valid: " + joined(packing_methods()) + ")");
   }

@@ -90,6 +90,21 @@ struct DropParameters {
   double release_height = 0.0;     // [m] above the current bed top; 0 = one largest diameter
 };
 
+// The rigid pour (packers/rigid): hard spheres, contacts as impulses. It pours exactly as [dem]
+// describes (pouring, insertion slab and rate, initial velocity, gravity); these are its numerical
+// settings. 0 = chosen by the packer from the scene, and reported as assumed.
+struct RigidParameters {
+  double dt = 0.0;               // [s]; 0 = step_fraction x r_min / largest fall speed
+  double step_fraction = 0.05;   // largest distance a sphere moves in a step, over the smallest radius
+  int max_sweeps = 50;           // Gauss-Seidel sweeps per step, at most
+  double sweep_tolerance = 1e-3; // sweeps stop when no impulse changes by more than this x m g dt
+  bool sleeping = true;          // spheres at rest become obstacles until touched
+  double sleep_speed = 0.0;      // [m/s]; 0 = 0.01 x sqrt(g d_min)
+  double sleep_time = 0.0;       // [s]; 0 = 2 x sqrt(d_max / g)
+  double wake_speed = 0.0;       // [m/s]; 0 = 10 x sleep_speed
+  double max_time = 3.0;         // [s] physical time limit
+};
+
 struct AnalysisParameters {
   enum class PorosityMethod { exact, mc };
   PorosityMethod porosity_method = PorosityMethod::exact;
@@ -113,6 +128,7 @@ struct Scene {
   ContactLaw particle_wall;
   DemParameters dem;
   DropParameters drop;
+  RigidParameters rigid;
   AnalysisParameters analysis;
   std::uint64_t seed = 1;
   std::vector<std::string> assumptions;  // what resolution assumed that the user did not say

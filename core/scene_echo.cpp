@@ -111,6 +111,13 @@ std::string to_toml(const Scene& s) {
     << "\nmax_events_per_sphere = " << s.drop.max_events_per_sphere << "\nmax_redrops = " << s.drop.max_redrops
     << "\nrelease_height = " << format_double(s.drop.release_height) << "  # 0 = largest diameter\n";
 
+  const RigidParameters& r = s.rigid;
+  o << "\n[rigid]  # pours as [dem] says; 0 = chosen by the packer\ndt = " << format_double(r.dt)
+    << "\nstep_fraction = " << format_double(r.step_fraction) << "\nmax_sweeps = " << r.max_sweeps
+    << "\nsweep_tolerance = " << format_double(r.sweep_tolerance) << "\nsleeping = " << (r.sleeping ? "true" : "false")
+    << "\nsleep_speed = " << format_double(r.sleep_speed) << "\nsleep_time = " << format_double(r.sleep_time)
+    << "\nwake_speed = " << format_double(r.wake_speed) << "\nmax_time = " << format_double(r.max_time) << "\n";
+
   const AnalysisParameters& a = s.analysis;
   o << "\n[analysis]\nporosity_method = \"" << porosity_method_name(a.porosity_method)
     << "\"\nwindow_height = " << format_double(a.window_height) << "\nwindow_count = " << a.window_count
@@ -155,6 +162,11 @@ nlohmann::json to_json(const Scene& s) {
       {"drop",
        {{"tolerance", s.drop.tolerance}, {"max_events_per_sphere", s.drop.max_events_per_sphere},
         {"max_redrops", s.drop.max_redrops}, {"release_height", s.drop.release_height}}},
+      {"rigid",
+       {{"dt", s.rigid.dt}, {"step_fraction", s.rigid.step_fraction}, {"max_sweeps", s.rigid.max_sweeps},
+        {"sweep_tolerance", s.rigid.sweep_tolerance}, {"sleeping", s.rigid.sleeping},
+        {"sleep_speed", s.rigid.sleep_speed}, {"sleep_time", s.rigid.sleep_time},
+        {"wake_speed", s.rigid.wake_speed}, {"max_time", s.rigid.max_time}}},
       {"analysis",
        {{"porosity_method", porosity_method_name(a.porosity_method)}, {"window_height", a.window_height},
         {"window_count", a.window_count}, {"mc_points", a.mc_points}, {"profile_bin", a.profile_bin},

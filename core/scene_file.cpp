@@ -213,6 +213,20 @@ void read_drop(const Section& s, DropParameters& d) {
   s.length("release_height", d.release_height);
 }
 
+void read_rigid(const Section& s, RigidParameters& r) {
+  s.only({"dt", "step_fraction", "max_sweeps", "sweep_tolerance", "sleeping", "sleep_speed", "sleep_time",
+          "wake_speed", "max_time"});
+  s.number("dt", r.dt);
+  s.number("step_fraction", r.step_fraction);
+  s.integer("max_sweeps", r.max_sweeps);
+  s.number("sweep_tolerance", r.sweep_tolerance);
+  s.boolean("sleeping", r.sleeping);
+  s.number("sleep_speed", r.sleep_speed);
+  s.number("sleep_time", r.sleep_time);
+  s.number("wake_speed", r.wake_speed);
+  s.number("max_time", r.max_time);
+}
+
 void read_analysis(const Section& s, AnalysisParameters& a) {
   s.only({"porosity_method", "window_height", "window_count", "mc_points", "profile_bin", "exclude_inaccessible"});
   if (auto m = s.choice("porosity_method", {"exact", "mc"}))
@@ -251,7 +265,7 @@ Scene parse_scene_toml(std::string_view text, const std::string& source_name) {
   }
   Section top(root, "", source_name, 1.0);
   top.only({"name", "seed", "units", "container", "inserts", "plates", "particles", "materials", "contact",
-            "dem", "drop", "analysis"});
+            "dem", "drop", "rigid", "analysis"});
   double scale = 1.0;
   if (auto u = top.choice("units", {"m", "mm"})) scale = *u == 0 ? 1.0 : 1e-3;
   const Section s(root, "", source_name, scale);
@@ -296,6 +310,7 @@ Scene parse_scene_toml(std::string_view text, const std::string& source_name) {
   }
   if (auto d = s.table("dem")) read_dem(*d, scene.dem);
   if (auto d = s.table("drop")) read_drop(*d, scene.drop);
+  if (auto r = s.table("rigid")) read_rigid(*r, scene.rigid);
   if (auto a = s.table("analysis")) read_analysis(*a, scene.analysis);
   return scene;
 }

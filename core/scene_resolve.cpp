@@ -222,7 +222,7 @@ void resolve_dem(Scene& s) {
 
   const bool auto_slab = d.insertion_z_min == 0 && d.insertion_z_max == 0;
   if (auto_slab && d.pouring == DemParameters::Pouring::cloud) {
-    // The packer sizes the cloud from the pool it draws (dem::insertion_slab) and reports the slab.
+    // The packer sizes the cloud from the pool it draws (pour::insertion_slab) and reports the slab.
     s.assumptions.push_back("dem cloud: every particle is inserted at once into a dilute slab from the floor up, "
                             "sized by the packer for the pool (the run reports the slab)");
     return;
@@ -289,6 +289,18 @@ Scene resolve(Scene s) {
   if (drop.max_redrops < 0) throw InputError("drop.max_redrops", "must not be negative");
   require_non_negative("drop.release_height", drop.release_height);
   if (drop.release_height == 0) drop.release_height = max_diameter(s.sizes);
+
+  const RigidParameters& rigid = s.rigid;
+  require_non_negative("rigid.dt", rigid.dt, " s");
+  require_positive("rigid.step_fraction", rigid.step_fraction, "");
+  if (rigid.step_fraction > 0.5)
+    throw InputError("rigid.step_fraction", "must be at most 0.5 (a sphere may move half its radius per step)");
+  if (rigid.max_sweeps < 1) throw InputError("rigid.max_sweeps", "must be at least 1");
+  require_positive("rigid.sweep_tolerance", rigid.sweep_tolerance, "");
+  require_non_negative("rigid.sleep_speed", rigid.sleep_speed, " m/s");
+  require_non_negative("rigid.sleep_time", rigid.sleep_time, " s");
+  require_non_negative("rigid.wake_speed", rigid.wake_speed, " m/s");
+  require_positive("rigid.max_time", rigid.max_time, " s");
 
   AnalysisParameters& an = s.analysis;
   require_positive("analysis.window_height", an.window_height);

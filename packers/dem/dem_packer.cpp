@@ -9,7 +9,7 @@
 #include "core/rng.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/dem/contact_material.hpp"
-#include "packers/dem/insertion.hpp"
+#include "packers/pour/insertion.hpp"
 #include "packers/dem/stepper.hpp"
 
 namespace packbed {
@@ -154,7 +154,7 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   double bed_height = 0.0;
   const bool rain = prm.pouring == DemParameters::Pouring::rain;
   const bool auto_slab = prm.insertion_z_max == 0;
-  dem::InsertionSlab slab = dem::insertion_slab(scene, radii, &bed_height);
+  pour::InsertionSlab slab = pour::insertion_slab(scene, radii, &bed_height);
 
   // Stepper.
   const dem::StepperSettings settings = stepper_settings(scene, st.dt_s, r_min, slab.z_max, threads);
@@ -167,22 +167,19 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   std::size_t next = 0;  // next radius of the pool to insert
   auto insert = [&](std::size_t count) {
     const auto& p = stepper.particles();
-    const auto placed = dem::place_spheres(walls, p.position, p.radius, p.count, radii, next, count, slab, rng, kAttempts);
+    const auto placed = pour::place_spheres(walls, p.position, p.radius, p.count, radii, next, count, slab, rng, kAttempts);
     for (const Vec3& c : placed) stepper.add(c, Vec3(0, 0, -prm.initial_velocity), radii[next++], density);
   };
 
   // Rain: a batch every time a sphere released at the top of the slab has fallen through it.
-  const double slab_height = slab.z_max - slab.z_min;
-  const double v0 = prm.initial_velocity;
-  const double batch_time = prm.gravity > 0 ? (std::sqrt(v0 * v0 + 2 * prm.gravity * slab_height) - v0) / prm.gravity
-                                            : slab_height / std::max(v0, 1e-3);
+  const double batch_time = pour::rain_batch_time(prm, slab);
   const std::int64_t batch_steps = std::max<std::int64_t>(1, std::llround(batch_time / st.dt_s));
   std::int64_t batches = 0;
   if (!rain) {
     insert(radii.size());
     // An automatic cloud slab grows upwards until the pool fits (walls take room the estimate ignores).
     const double growth = std::max(4 * r_max, 0.25 * (slab.z_max - slab.z_min));
-    dem::InsertionSlab full = slab;
+    pour::InsertionSlab full = slab;
     for (int grow = 0; auto_slab && grow < 40 && next < radii.size(); ++grow) {
       slab = {full.z_max, full.z_max + growth};
       full.z_max = slab.z_max;
@@ -197,7 +194,7 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   if (auto_slab)
     st.warnings.push_back("assumed: insertion slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
                           " m (expected bed height " + fmt(bed_height) + " m at packing fraction " +
-                          fmt(dem::kBedPackingFraction) + (rain ? ")" : "; cloud at packing fraction <= " + fmt(dem::kCloudPackingFraction) + ")"));
+                          fmt(pour::kBedPackingFraction) + (rain ? ")" : "; cloud at packing fraction <= " + fmt(pour::kCloudPackingFraction) + ")"));
   st.insertion_z_min = slab.z_min;
   st.insertion_z_max = slab.z_max;
   if (slab.z_max > walls.height)

@@ -9,7 +9,7 @@
 
 #include "core/vec.hpp"
 #include "packers/dem/contact_material.hpp"
-#include "packers/dem/insertion.hpp"
+#include "packers/pour/insertion.hpp"
 
 namespace packbed {
 namespace {
@@ -105,7 +105,7 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
   const double dt = prm.dt > 0 ? prm.dt : prm.rayleigh_fraction * t_rayleigh;
   const double skin = prm.skin > 0 ? prm.skin : 0.1 * d_min;
   const bool rain = prm.pouring == DemParameters::Pouring::rain;
-  const dem::InsertionSlab slab = dem::insertion_slab(scene, radii);
+  const pour::InsertionSlab slab = pour::insertion_slab(scene, radii);
   const double box_top = std::max(scene.container.height, slab.z_max) + 4 * r_max;
   const double tile = std::max(10 * r_max, 0.01);
 

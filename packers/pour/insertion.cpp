@@ -1,11 +1,11 @@
-#include "packers/dem/insertion.hpp"
+#include "packers/pour/insertion.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "geometry/cell_grid.hpp"
 
-namespace packbed::dem {
+namespace packbed::pour {
 
 InsertionSlab insertion_slab(const Scene& scene, const std::vector<double>& radii, double* bed_height) {
   double solid_volume = 0.0, r_max = 0.0;
@@ -27,6 +27,13 @@ InsertionSlab insertion_slab(const Scene& scene, const std::vector<double>& radi
     slab.z_max = slab.z_min + std::max(4 * r_max, solid_volume / (kCloudPackingFraction * area));
   }
   return slab;
+}
+
+double rain_batch_time(const DemParameters& prm, const InsertionSlab& slab) {
+  const double slab_height = slab.z_max - slab.z_min;
+  const double v0 = prm.initial_velocity;
+  return prm.gravity > 0 ? (std::sqrt(v0 * v0 + 2 * prm.gravity * slab_height) - v0) / prm.gravity
+                         : slab_height / std::max(v0, 1e-3);
 }
 
 std::vector<Vec3> place_spheres(const WallSet& walls, const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius,
@@ -77,4 +84,4 @@ std::vector<Vec3> place_spheres(const WallSet& walls, const Eigen::Matrix3Xd& x,
   return placed;
 }
 
-}  // namespace packbed::dem
+}  // namespace packbed::pour

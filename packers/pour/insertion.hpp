@@ -12,7 +12,7 @@
 #include "core/vec.hpp"
 #include "geometry/wall_set.hpp"
 
-namespace packbed::dem {
+namespace packbed::pour {
 
 struct InsertionSlab {
   double z_min = 0.0, z_max = 0.0;  // [m]
@@ -27,6 +27,11 @@ inline constexpr double kBedPackingFraction = 0.58;
 // 0.15 rather than RSA's easy 0.25: LIGGGHTS' insert/pack then places the whole pool as well.
 inline constexpr double kCloudPackingFraction = 0.15;
 
+// Steady rain: the time between batches, i.e. the time a sphere released at the top of the slab with
+// the scene's initial downward speed takes to fall through it. The packers insert, at the start of
+// batch k (k = 0, 1, ...), up to insertion_rate x (k + 1) x that time spheres in all.
+double rain_batch_time(const DemParameters& pour, const InsertionSlab& slab);
+
 // Places radii[first], radii[first+1], ... in order until one cannot be placed in `attempts` tries
 // or `count` are placed (order kept, so the pool is consumed exactly as drawn). Existing spheres are
 // the first n columns of x / radius. Returns the accepted centres.
@@ -34,4 +39,4 @@ std::vector<Vec3> place_spheres(const WallSet& walls, const Eigen::Matrix3Xd& x,
                                 int n, const std::vector<double>& radii, std::size_t first, std::size_t count,
                                 const InsertionSlab& slab, Rng& rng, int attempts);
 
-}  // namespace packbed::dem
+}  // namespace packbed::pour

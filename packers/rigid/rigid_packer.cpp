@@ -1,0 +1,193 @@
+#include "packers/rigid/rigid_packer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "core/input_error.hpp"
+#include "core/rng.hpp"
+#include "geometry/wall_set.hpp"
+#include "packers/pour/insertion.hpp"
+#include "packers/rigid/rigid_world.hpp"
+
+namespace packbed {
+namespace {
+
+constexpr int kAttempts = 1000;
+// The final projection: overlaps below this fraction of the radius are left (as in a drop bed).
+constexpr double kFinalOverlapRel = 1e-9;
+constexpr int kFinalSweeps = 2000;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+// The numerical settings of the pour: the scene's where it gives them, else derived from the
+// sphere sizes and the fastest fall the pour can produce (each reported as assumed).
+rigid::WorldSettings world_settings(const Scene& scene, double r_min, double r_max, double top_z, RigidStats& st) {
+  const RigidParameters& prm = scene.rigid;
+  const double g = scene.dem.gravity, v0 = scene.dem.initial_velocity;
+  rigid::WorldSettings w;
+  w.gravity = Vec3(0, 0, -g);
+  // The fastest sphere is one that fell from the top of the slab to the floor.
+  const double fall_speed = std::max(std::sqrt(v0 * v0 + 2 * g * std::max(top_z, 0.0)), std::sqrt(g * r_min));
+  w.dt = prm.dt > 0 ? prm.dt : prm.step_fraction * r_min / fall_speed;
+  if (prm.dt == 0)
+    st.warnings.push_back("assumed: rigid.dt = " + fmt(w.dt) + " s (" + fmt(prm.step_fraction) +
+                          " of the smallest radius at the fall speed " + fmt(fall_speed) + " m/s)");
+  w.max_sweeps = prm.max_sweeps;
+  w.sweep_tolerance = prm.sweep_tolerance;
+  w.friction_pp = scene.particle_particle.friction;
+  w.friction_pw = scene.particle_wall.friction;
+  w.restitution_pp = scene.particle_particle.restitution;
+  w.restitution_pw = scene.particle_wall.restitution;
+  w.bounce_threshold = 4 * g * w.dt;
+  w.sleeping = prm.sleeping;
+  // Speed scale of a sphere rolling off a seat: sqrt(g d).
+  w.sleep_speed = prm.sleep_speed > 0 ? prm.sleep_speed : 0.01 * std::sqrt(g * 2 * r_min);
+  w.sleep_time = prm.sleep_time > 0 ? prm.sleep_time : 2 * std::sqrt(2 * r_max / g);
+  w.wake_speed = prm.wake_speed > 0 ? prm.wake_speed : 10 * w.sleep_speed;
+  if (prm.sleeping && (prm.sleep_speed == 0 || prm.sleep_time == 0 || prm.wake_speed == 0))
+    st.warnings.push_back("assumed: rigid sleeping below " + fmt(w.sleep_speed) + " m/s for " + fmt(w.sleep_time) +
+                          " s, woken by spheres faster than " + fmt(w.wake_speed) + " m/s");
+  st.dt_s = w.dt;
+  st.sleep_speed = w.sleep_speed;
+  st.sleep_time = w.sleep_time;
+  st.wake_speed = w.wake_speed;
+  st.bounce_threshold = w.bounce_threshold;
+  return w;
+}
+
+void check_inputs(const Scene& scene, const std::vector<double>& radii, int threads) {
+  if (radii.empty()) throw InputError("particles", "the rigid packer got an empty pool of radii");
+  for (double r : radii)
+    if (!(r > 0) || !std::isfinite(r)) throw InputError("particles", "radius " + fmt(r) + " m is not positive");
+  if (threads < 1) throw InputError("threads", "must be at least 1");
+  if (scene.dem.pouring == DemParameters::Pouring::rain && !(scene.dem.insertion_rate > 0))
+    throw InputError("dem.insertion_rate", "must be > 0 for rain pouring");
+  if (!(scene.dem.gravity > 0)) throw InputError("dem.gravity", "the rigid pour needs gravity > 0");
+}
+
+void collect(rigid::World& world, RigidResult& result) {
+  RigidStats& st = result.stats;
+  const rigid::WorldCounters& c = world.counters();
+  const int n = world.size();
+  st.inserted = n;
+  st.steps = c.steps;
+  st.physical_time_s = world.time();
+  st.mean_sweeps_per_step = c.steps > 0 ? double(c.sweeps) / double(c.steps) : 0.0;
+  st.unconverged_steps = c.unconverged_steps;
+  st.mean_awake_fraction = c.steps > 0 && n > 0 ? double(c.awake_sphere_steps) / double(c.steps) / n : 0.0;
+  st.mean_contacts_per_step = c.steps > 0 ? double(c.contact_steps) / double(c.steps) : 0.0;
+  st.sleeps = c.sleeps;
+  st.wakes = c.wakes;
+  st.asleep_at_end = n - world.awake_count();
+  st.final_kinetic_energy = world.kinetic_energy();
+  st.max_overlap_rel_run = world.max_overlap_rel();
+  st.final_max_overlap_rel = world.remove_overlaps(kFinalOverlapRel, kFinalSweeps);
+  if (st.final_max_overlap_rel > kFinalOverlapRel)
+    st.warnings.push_back("overlaps left after the final projection: largest " + fmt(st.final_max_overlap_rel) +
+                          " of the radius (above " + fmt(kFinalOverlapRel) + ")");
+  result.packing.centres.resize(3, n);
+  result.packing.radii.resize(n);
+  for (int i = 0; i < n; ++i) {
+    result.packing.centres.col(i) = world.position(i);
+    result.packing.radii[i] = world.radius(i);
+  }
+}
+
+}  // namespace
+
+RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress) {
+  const auto wall_clock_start = std::chrono::steady_clock::now();
+  check_inputs(scene, radii, threads);
+  const DemParameters& pour = scene.dem;
+  const RigidParameters& prm = scene.rigid;
+  RigidResult result;
+  RigidStats& st = result.stats;
+  st.requested = static_cast<std::int64_t>(radii.size());
+
+  const WallSet walls = build_walls(scene);
+  const double r_min = *std::min_element(radii.begin(), radii.end());
+  const double r_max = *std::max_element(radii.begin(), radii.end());
+  const bool rain = pour.pouring == DemParameters::Pouring::rain;
+  // A resolved rain scene carries its slab; a cloud's is sized for the pool, as the DEM pour does.
+  pour::InsertionSlab slab = pour::insertion_slab(scene, radii);
+  rigid::World world(walls, world_settings(scene, r_min, r_max, slab.z_max, st));
+  const double dt = world.settings().dt;
+  Rng rng(scene.seed ^ 0x9e3779b97f4a7c15ULL);
+
+  std::size_t next = 0;
+  Eigen::Matrix3Xd centres;
+  Eigen::VectorXd placed_radii;
+  auto insert = [&](std::size_t count) {
+    const int n = world.size();
+    centres.resize(3, n);
+    placed_radii.resize(n);
+    for (int i = 0; i < n; ++i) {
+      centres.col(i) = world.position(i);
+      placed_radii[i] = world.radius(i);
+    }
+    for (const Vec3& c : pour::place_spheres(walls, centres, placed_radii, n, radii, next, count, slab, rng, kAttempts))
+      world.add(c, Vec3(0, 0, -pour.initial_velocity), radii[next++], scene.particle_material.density);
+  };
+
+  const double batch_time = pour::rain_batch_time(pour, slab);
+  const std::int64_t batch_steps = std::max<std::int64_t>(1, std::llround(batch_time / dt));
+  std::int64_t batches = 0;
+  if (!rain) insert(radii.size());
+  if (!rain && next < radii.size())
+    st.warnings.push_back("cloud insertion placed " + std::to_string(next) + " of " + std::to_string(radii.size()) +
+                          " spheres in the slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) + " m");
+  bool insertion_done = !rain;
+  const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / dt));
+  // The pour has settled when every sphere sleeps, or when the fastest awake sphere has stayed below
+  // the scene's settle speed (dem.settle_max_velocity, the DEM pour's criterion) for sleep_time: a
+  // sphere rolling on a flat floor keeps its energy (no rolling resistance) and never sleeps.
+  const double settle_speed = pour.settle_max_velocity;
+  double quiet_since = -1.0;
+  for (std::int64_t s = 0; s < max_steps; ++s) {
+    if (!insertion_done && s % batch_steps == 0) {
+      const double target = pour.insertion_rate * double(batches + 1) * double(batch_steps) * dt;
+      const std::size_t want = std::min(radii.size(), static_cast<std::size_t>(std::ceil(target)));
+      if (want > next) insert(want - next);
+      ++batches;
+      insertion_done = next == radii.size();
+    }
+    world.step();
+    if (insertion_done) {
+      if (world.awake_count() == 0) {
+        st.settled = true;
+        break;
+      }
+      if (world.max_speed() < settle_speed) {
+        if (quiet_since < 0) quiet_since = world.time();
+        if (world.time() - quiet_since >= st.sleep_time) {
+          st.settled = true;
+          break;
+        }
+      } else {
+        quiet_since = -1.0;
+      }
+    }
+    if (progress && (s + 1) % 200 == 0)
+      progress(std::llround(world.time() * 1e6), std::llround(prm.max_time * 1e6));
+  }
+  if (next < radii.size())
+    st.warnings.push_back("insertion placed " + std::to_string(next) + " of " + std::to_string(radii.size()) +
+                          " spheres (slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) + " m)");
+  if (!st.settled)
+    st.warnings.push_back("not settled within rigid.max_time = " + fmt(prm.max_time) + " s (" +
+                          std::to_string(world.awake_count()) + " spheres still awake, largest speed " +
+                          fmt(world.max_speed()) + " m/s)");
+  collect(world, result);
+  st.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_clock_start).count();
+  if (progress) progress(std::llround(prm.max_time * 1e6), std::llround(prm.max_time * 1e6));
+  return result;
+}
+
+}  // namespace packbed

@@ -1,0 +1,147 @@
+#pragma once
+// Rigid spheres under gravity by non-smooth contact dynamics (Moreau–Jean time stepping with
+// projected Gauss–Seidel on the contact impulses, the solver family of Bullet and Chrono NSC).
+//
+// A step of dt: gravity changes the velocities of the awake spheres; every pair and sphere–wall
+// contact that can close within the step becomes a unilateral constraint; Gauss–Seidel sweeps find
+// impulses with P_n >= 0, |P_t| <= mu P_n (Coulomb, sticking or sliding against the slip), and a
+// normal velocity after the step that does not close the gap further than it is open ("speculative"
+// contacts: no sphere tunnels, whatever dt); impacts faster than the bounce threshold then get the
+// Newton restitution u_n+ = -e u_n-. Positions move with the new velocities, and any overlap left by
+// unconverged sweeps is projected away without touching the velocities. Nothing is a spring, so
+// dt is limited by how far a sphere moves per step, not by a stiffness.
+//
+// Spheres at rest for sleep_time are put to sleep: they become immovable obstacles and cost
+// nothing until an awake sphere moving faster than wake_speed touches them, or a sphere they rest
+// on starts to move. The deep bed of a pour is asleep, only the surface layer and the rain work.
+//
+// Conventions: a contact's normal points from its second body (sphere b or a wall) to sphere a;
+// u_n < 0 approaches. Sphere inertia 0.4 m r². Deterministic: every loop runs in index order.
+#include <cstdint>
+#include <vector>
+
+#include "core/vec.hpp"
+#include "geometry/wall_set.hpp"
+
+namespace packbed::rigid {
+
+struct WorldSettings {
+  double dt = 1e-4;                   // [s]
+  Vec3 gravity = Vec3(0, 0, -9.81);   // [m/s²]; tilt it to model an incline
+  int max_sweeps = 50;                // Gauss–Seidel sweeps per step, at most
+  // Sweeps stop once no impulse changed by more than this fraction of the lightest sphere's weight
+  // impulse m g dt in a whole sweep.
+  double sweep_tolerance = 1e-3;
+  double friction_pp = 0.19, friction_pw = 0.19;        // Coulomb mu
+  double restitution_pp = 0.93, restitution_pw = 0.93;  // Newton e
+  // Impacts approaching slower than this are perfectly inelastic [m/s]: a resting contact gains
+  // g·dt of approach speed every step, which must not bounce.
+  double bounce_threshold = 0.0;
+  bool sleeping = true;
+  double sleep_speed = 1e-3;  // [m/s] below this (centre speed and |ω| r) a sphere counts as still
+  double sleep_time = 0.02;   // [s] still this long, and supported, it falls asleep
+  double wake_speed = 0.01;   // [m/s] an awake sphere this fast wakes the sleeping spheres it touches
+};
+
+// Counters a caller reports.
+struct WorldCounters {
+  std::int64_t steps = 0;
+  std::int64_t sweeps = 0;           // Gauss–Seidel sweeps over all steps
+  std::int64_t unconverged_steps = 0;  // steps that used max_sweeps without meeting the tolerance
+  std::int64_t contact_steps = 0;    // contacts summed over steps
+  std::int64_t awake_sphere_steps = 0;
+  std::int64_t wakes = 0, sleeps = 0;
+  std::int64_t projections = 0;      // overlap projections during the steps
+  double max_overlap_rel = 0.0;      // largest overlap / own diameter after a step's projection
+};
+
+class World {
+ public:
+  World(WallSet walls, const WorldSettings& settings);
+
+  // Adds an awake sphere (no spin); returns its index.
+  int add(const Vec3& x, const Vec3& v, double radius, double density);
+
+  void step();
+
+  // Removes overlaps left at the end (every sphere movable again): Gauss–Seidel projections until
+  // the largest overlap is below tolerance_rel × own radius or max_sweeps. Returns the largest
+  // overlap / radius left.
+  double remove_overlaps(double tolerance_rel, int max_sweeps);
+
+  int size() const { return static_cast<int>(x_.size()); }
+  int awake_count() const { return awake_count_; }
+  bool awake(int i) const { return awake_[i] != 0; }
+  const Vec3& position(int i) const { return x_[i]; }
+  const Vec3& velocity(int i) const { return v_[i]; }
+  const Vec3& angular_velocity(int i) const { return w_[i]; }
+  double radius(int i) const { return r_[i]; }
+  void set_velocity(int i, const Vec3& v) { v_[i] = v; }
+  void set_angular_velocity(int i, const Vec3& w) { w_[i] = w; }
+  double time() const { return time_; }
+  const WorldSettings& settings() const { return settings_; }
+  const WorldCounters& counters() const { return counters_; }
+  const WallSet& walls() const { return walls_; }
+
+  double kinetic_energy() const;  // translational + rotational, all spheres [J]
+  double max_speed() const;       // largest centre speed of an awake sphere [m/s]
+  // Largest overlap / own radius over every sphere pair and wall (brute force over the cell grid).
+  double max_overlap_rel();
+  // Contacts of the last step with a positive normal impulse (touching, load-bearing).
+  int loaded_contacts() const;
+
+ private:
+  struct Contact {
+    int a = 0;
+    int b = 0;              // sphere index, or -1 - wall index
+    Vec3 n = Vec3::Zero();  // from b to a
+    double gap = 0.0;       // at the start of the step
+    // Lever arms from the centres to the contact point, l_a + l_b = |x_a - x_b| (the point halfway
+    // across the gap), so a pair's impulses conserve angular momentum exactly.
+    double lever_a = 0.0, lever_b = 0.0;
+    double mass_n = 0.0;    // 1 / (w_a + w_b): normal effective mass
+    double mass_t = 0.0;    // tangential effective mass, the spheres' rolling included
+    double mu = 0.0, e = 0.0;
+    double approach = 0.0;  // normal velocity before the solve (gravity included)
+    double lambda_n = 0.0;  // accumulated impulses this step
+    Vec3 lambda_t = Vec3::Zero();
+  };
+
+  void wake_touched();
+  void build_grid();
+  void find_contacts();
+  void warm_start();
+  bool sweep(double tolerance);  // one Gauss–Seidel sweep; true when no impulse changed by > tolerance
+  void bounce();
+  void apply(const Contact& c, const Vec3& impulse);
+  Vec3 contact_velocity(const Contact& c) const;  // u = relative velocity of a's surface point
+  void project_overlaps(int sweeps, double tolerance);
+  void update_sleep();
+  void set_awake(int i, bool awake);
+  template <class F>
+  void for_each_near(const Vec3& x, F&& f) const;  // sphere ids in the 27 cells around x
+
+  WallSet walls_;
+  WorldSettings settings_;
+  std::vector<Vec3> x_, v_, w_;
+  std::vector<double> r_, inv_mass_;  // inv_mass_ of the sphere itself, asleep or not
+  std::vector<char> awake_;
+  std::vector<double> still_time_;
+  int awake_count_ = 0;
+  double r_max_ = 0.0, min_weight_impulse_ = 0.0;
+  double time_ = 0.0;
+
+  // Cell grid over every sphere, rebuilt each step: cell c holds grid_ids_[grid_start_[c] ..].
+  Vec3 grid_lo_ = Vec3::Zero();
+  double grid_cell_ = 1.0;
+  int grid_dims_[3] = {1, 1, 1};
+  std::vector<std::int32_t> grid_start_, grid_ids_, grid_cell_of_;
+
+  std::vector<Contact> contacts_;
+  // Last step's impulses by (a, b) key for warm starting: contacts grouped by a (CSR).
+  std::vector<std::int32_t> prev_start_;
+  std::vector<Contact> prev_;
+  WorldCounters counters_;
+};
+
+}  // namespace packbed::rigid

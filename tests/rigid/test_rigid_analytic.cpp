@@ -1,0 +1,197 @@
+// The rigid world against cases with an exact answer: a bouncing sphere, a sphere on an incline,
+// a sphere seated on three others, an isolated collision's momentum and energy.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "geometry/wall_set.hpp"
+#include "packers/rigid/rigid_world.hpp"
+
+using namespace packbed;
+using packbed::rigid::World;
+using packbed::rigid::WorldSettings;
+
+namespace {
+
+constexpr double r = 1.5e-3;
+constexpr double rho = 2500.0;
+
+// A wide open floor: the outer wall far away.
+WallSet floor_only() {
+  WallSet w;
+  w.radius = 1.0;
+  w.height = 1.0;
+  w.walls = {Floor{}, OuterWall{1.0}};
+  return w;
+}
+
+WorldSettings settings(double dt, double mu, double e) {
+  WorldSettings s;
+  s.dt = dt;
+  s.friction_pp = s.friction_pw = mu;
+  s.restitution_pp = s.restitution_pw = e;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("rigid: a sphere dropped on the floor rebounds to e^2 of its height, bounce after bounce, then rests",
+          "[physics]") {
+  const double e = 0.8, h0 = 0.02, dt = 2e-6;  // drop height of the centre above its rest height
+  WorldSettings s = settings(dt, 0.3, e);
+  World world(floor_only(), s);
+  world.add(Vec3(0, 0, r + h0), Vec3::Zero(), r, rho);
+  // Apexes: the highest point after each floor contact.
+  std::vector<double> apexes;
+  double prev_vz = 0.0, top = 0.0;
+  bool rising = false;
+  for (int step = 0; step < 2'000'000 && world.awake(0); ++step) {
+    world.step();
+    const double vz = world.velocity(0).z(), z = world.position(0).z() - r;
+    if (vz > 0 && prev_vz <= 0) rising = true, top = z;
+    if (rising) top = std::max(top, z);
+    if (rising && vz <= 0 && prev_vz > 0) {
+      apexes.push_back(top);
+      rising = false;
+    }
+    prev_vz = vz;
+  }
+  REQUIRE(apexes.size() >= 4);
+  double expected = h0;
+  for (int k = 0; k < 4; ++k) {
+    expected *= e * e;
+    INFO("bounce " << k + 1);
+    // Position error of the impact step: at most a step of travel at the impact speed.
+    const double tolerance = 2 * std::sqrt(2 * 9.81 * h0) * dt + 1e-3 * expected;
+    CHECK(apexes[k] == Approx(expected).margin(tolerance));
+  }
+  CHECK_FALSE(world.awake(0));  // came to rest and fell asleep
+  CHECK(world.position(0).z() == Approx(r).margin(1e-9 * r));
+  CHECK(world.position(0).x() == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("rigid: a sphere on an incline rolls without slipping below the friction angle, slides above it",
+          "[physics]") {
+  // Gravity tilted by theta about y is a floor inclined by theta. Rolling without slipping needs
+  // tan(theta) <= 3.5 mu (from I = 0.4 m r^2); then a = 5/7 g sin(theta), else a = g (sin - mu cos).
+  const double g = 9.81, mu = 0.2, t = 0.05;
+  for (double theta_deg : {10.0, 30.0, 45.0}) {
+    const double theta = theta_deg * M_PI / 180;
+    WorldSettings s = settings(1e-4, mu, 0.5);
+    s.gravity = Vec3(g * std::sin(theta), 0, -g * std::cos(theta));
+    s.sleeping = false;
+    World world(floor_only(), s);
+    world.add(Vec3(0, 0, r), Vec3::Zero(), r, rho);
+    const int steps = static_cast<int>(std::round(t / s.dt));
+    for (int k = 0; k < steps; ++k) world.step();
+    const bool rolls = std::tan(theta) <= 3.5 * mu;
+    const double a = rolls ? 5.0 / 7.0 * g * std::sin(theta) : g * (std::sin(theta) - mu * std::cos(theta));
+    INFO("theta " << theta_deg << " deg, " << (rolls ? "rolling" : "sliding"));
+    CHECK(world.velocity(0).x() == Approx(a * t).epsilon(1e-6));
+    CHECK(world.position(0).z() == Approx(r).margin(1e-9 * r));  // stays on the incline
+    // Rolling: the contact point is at rest, v = omega_y r. Sliding: it slips forward.
+    const double surface_speed = world.velocity(0).x() - world.angular_velocity(0).y() * r;
+    if (rolls)
+      CHECK(std::abs(surface_speed) <= 1e-9 * a * t);
+    else
+      CHECK(surface_speed > 0.1 * a * t);
+  }
+}
+
+TEST_CASE("rigid: a sphere dropped into the pocket of three touching spheres rests on all three",
+          "[physics]") {
+  // The same seat as the drop packer's rest test: three spheres touching in a triangle on the
+  // floor, the fourth on top at r + sqrt(4 r^2 - h^2), h the triangle's circumradius. A cylinder
+  // touching the three holds them (free spheres would roll apart under the fourth).
+  WorldSettings s = settings(5e-5, 0.5, 0.5);
+  const double h = 2 * r / std::sqrt(3.0);
+  WallSet cup;
+  cup.radius = h + r;
+  cup.height = 1.0;
+  cup.walls = {Floor{}, OuterWall{h + r}};
+  World world(cup, s);
+  for (int k = 0; k < 3; ++k) world.add(Vec3(h * std::cos(2 * M_PI * k / 3), h * std::sin(2 * M_PI * k / 3), r), Vec3::Zero(), r, rho);
+  world.add(Vec3(0, 0, 4 * r), Vec3::Zero(), r, rho);
+  for (int k = 0; k < 40000 && world.awake_count() > 0; ++k) world.step();
+  CHECK(world.awake_count() == 0);
+  CHECK(world.position(3).z() == Approx(r + std::sqrt(4 * r * r - h * h)).epsilon(1e-6));
+  for (int k = 0; k < 3; ++k) {
+    CHECK(world.position(k).z() == Approx(r).margin(1e-9 * r));
+    CHECK((world.position(3) - world.position(k)).norm() == Approx(2 * r).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("rigid: an isolated collision conserves momentum and angular momentum and loses (1 - e^2) of the normal energy",
+          "[physics]") {
+  const double e = 0.7, mu = 0.3;
+  WorldSettings s = settings(1e-5, mu, e);
+  s.gravity = Vec3::Zero();
+  s.sleeping = false;
+  WallSet none;
+  none.radius = 10;
+  none.height = 10;
+  none.walls = {};
+  World world(none, s);
+  const double r2 = 2e-3;
+  // Oblique: b is hit off-centre, with spin on a, so friction acts during the impact.
+  world.add(Vec3(-5e-3, 0.8e-3, 0), Vec3(1.0, 0, 0), r, rho);
+  world.add(Vec3(5e-3, 0, 0), Vec3(-0.5, 0.1, 0), r2, rho);
+  world.set_angular_velocity(0, Vec3(0, 0, 200.0));
+  const double m0 = rho * 4.0 / 3.0 * M_PI * r * r * r, m1 = rho * 4.0 / 3.0 * M_PI * r2 * r2 * r2;
+  auto momentum = [&] { return Vec3(m0 * world.velocity(0) + m1 * world.velocity(1)); };
+  auto angular = [&] {
+    Vec3 L = Vec3::Zero();
+    const double m[2] = {m0, m1}, rr[2] = {r, r2};
+    for (int i = 0; i < 2; ++i)
+      L += m[i] * world.position(i).cross(world.velocity(i)) + 0.4 * m[i] * rr[i] * rr[i] * world.angular_velocity(i);
+    return L;
+  };
+  const Vec3 p0 = momentum(), L0 = angular();
+  const double ke0 = world.kinetic_energy();
+  // Normal relative velocity at impact, from the state just before it.
+  double approach = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const Vec3 d = world.position(0) - world.position(1);
+    const Vec3 n = d.normalized();
+    const double un = (world.velocity(0) - world.velocity(1)).dot(n);
+    world.step();
+    const double un_after = (world.velocity(0) - world.velocity(1)).dot(n);
+    if (un < 0 && un_after > 0) {
+      approach = un;
+      CHECK(un_after == Approx(-e * un).epsilon(1e-9));
+      break;
+    }
+  }
+  REQUIRE(approach < 0);
+  const Vec3 p1 = momentum(), L1 = angular();
+  CHECK((p1 - p0).norm() <= 1e-12 * p0.norm());
+  CHECK((L1 - L0).norm() <= 1e-9 * L0.norm());
+  // Energy: the normal part loses (1 - e^2) of m* un^2 / 2; friction can only take more.
+  const double m_eff = m0 * m1 / (m0 + m1);
+  const double normal_loss = 0.5 * m_eff * approach * approach * (1 - e * e);
+  const double ke1 = world.kinetic_energy();
+  CHECK(ke0 - ke1 >= normal_loss * (1 - 1e-9));
+  CHECK(ke1 > 0);
+  // Frictionless, the loss is exactly the normal part.
+  {
+    WorldSettings s0 = s;
+    s0.friction_pp = 0.0;
+    World w0(none, s0);
+    w0.add(Vec3(-5e-3, 0.8e-3, 0), Vec3(1.0, 0, 0), r, rho);
+    w0.add(Vec3(5e-3, 0, 0), Vec3(-0.5, 0.1, 0), r2, rho);
+    const double before = w0.kinetic_energy();
+    double un_before = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      const Vec3 n = (w0.position(0) - w0.position(1)).normalized();
+      const double un = (w0.velocity(0) - w0.velocity(1)).dot(n);
+      w0.step();
+      if (un < 0 && (w0.velocity(0) - w0.velocity(1)).dot(n) > 0) {
+        un_before = un;
+        break;
+      }
+    }
+    REQUIRE(un_before < 0);
+    CHECK(before - w0.kinetic_energy() == Approx(0.5 * m_eff * un_before * un_before * (1 - e * e)).epsilon(1e-9));
+  }
+}
