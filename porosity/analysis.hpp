@@ -2,7 +2,7 @@
 // The porosity-and-structure report of one packing in one scene: levelled bed, bulk porosity in
 // control windows, per-cell table, radial profile, structure, correlations and permeability.
 //
-// Conventions (see also DESIGN.md, "Porosity and structure"):
+// Conventions (see also docs/design.md, "Porosity and structure"):
 // - Level: the horizontal cross-section is covered by square columns 2 mean diameters wide (only
 //   columns lying wholly inside the outer wall's face); a column's top is the highest sphere top
 //   (z + r) among the spheres centred in it; the level is the lowest top over the non-empty columns,

@@ -1,5 +1,5 @@
 #pragma once
-// Effective material constants of a contact between two materials (DESIGN.md, "Contact model"):
+// Effective material constants of a contact between two materials (docs/design.md, "Contact law"):
 // 1/Y* = (1-nu_i^2)/Y_i + (1-nu_j^2)/Y_j, 1/G* = 2(2-nu_i)(1+nu_i)/Y_i + 2(2-nu_j)(1+nu_j)/Y_j,
 // beta = ln e / sqrt(ln^2 e + pi^2).
 #include "core/scene.hpp"

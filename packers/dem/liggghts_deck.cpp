@@ -25,7 +25,8 @@ long next_prime(long n) {
     if (prime) return n;
   }
 }
-// DESIGN notes: plate meshes meeting in one vertex on the axis made LIGGGHTS abort silently.
+// Plate meshes meeting in one vertex on the axis made LIGGGHTS abort silently (docs/design.md,
+// "LIGGGHTS deck").
 constexpr double kPlateAxisGap = 0.5e-3;
 
 struct Triangle {
@@ -147,7 +148,7 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
     const double a = scene.inserts.radii[k];
     const double h = scene.inserts.height > 0 ? scene.inserts.height : scene.container.height;
     if (t_tube == 0 && h >= box_top - 4 * r_max) {
-      // Two-sided primitive: one zcylinder is a volume-less tube (checked, DESIGN notes).
+      // Two-sided primitive: one zcylinder is a volume-less tube (checked, docs/design.md "LIGGGHTS deck").
       deck << "fix tube" << k + 1 << " all " << wall_model << " primitive type 2 zcylinder " << num(a) << " 0.0 0.0" << wall_settings << "\n";
       continue;
     }
