@@ -75,7 +75,7 @@ Vec3 horizontal_unit(const Vec3& v) {
 
 }  // namespace
 
-struct Deposition::Contact {
+struct Contact {
   int obstacle = -1;
   Shape shape = Shape::pivot;
   Vec3 normal = Vec3::Zero();  // unit, from the obstacle towards the centre
@@ -86,22 +86,25 @@ struct Deposition::Contact {
 // One motion stage: a fall, an arc (one pivot, two pivots, pivot + plane), or the curve on which
 // the centre keeps its distance from a pivot and from a vertical cylinder axis (no closed form
 // worth having: it is followed through its parametrisation by the azimuth about the axis).
-struct Deposition::Stage {
+struct MotionStage {
   enum class Kind { fall, arc, curve } kind = Kind::fall;
   Vec3 c0 = Vec3::Zero();
   Circle arc;
-  Vec3 axis = Vec3::Zero();  // curve: point on the cylinder's vertical axis
-  double rho_c = 0, psi0 = 0, sigma = 1;
+  // Curve: the centre stays axis_distance from the vertical axis through wall_axis and
+  // pivot_distance from the pivot; s is the azimuth turned about that axis since start_azimuth,
+  // in the direction turn (+1 anticlockwise, -1 clockwise seen from above).
+  Vec3 wall_axis = Vec3::Zero();
+  double axis_distance = 0, start_azimuth = 0, turn = 1;
   Vec3 pivot = Vec3::Zero();
-  double L = 0;
+  double pivot_distance = 0;
   double s_end = 0;
 
   Vec3 at(double s) const {
     if (kind == Kind::fall) return c0 - s * kUp;
     if (kind == Kind::arc) return arc.at(s);
-    const double psi = psi0 + sigma * s;
-    const double x = axis.x() + rho_c * std::cos(psi), y = axis.y() + rho_c * std::sin(psi);
-    const double dx = x - pivot.x(), dy = y - pivot.y();
+    const double psi = start_azimuth + turn * s;
+    const double x = wall_axis.x() + axis_distance * std::cos(psi), y = wall_axis.y() + axis_distance * std::sin(psi);
+    const double dx = x - pivot.x(), dy = y - pivot.y(), L = pivot_distance;
     return {x, y, pivot.z() + std::sqrt(std::max(0.0, L * L - dx * dx - dy * dy))};
   }
   // Position and velocity with one evaluation of the trigonometric functions.
@@ -117,11 +120,11 @@ struct Deposition::Stage {
       v = arc.radius * (-sn * arc.e1 + cs * arc.e2);
       return;
     }
-    const double psi = psi0 + sigma * s, cs = std::cos(psi), sn = std::sin(psi);
-    const double px = axis.x() + rho_c * cs, py = axis.y() + rho_c * sn;
-    const double dx = px - pivot.x(), dy = py - pivot.y();
+    const double psi = start_azimuth + turn * s, cs = std::cos(psi), sn = std::sin(psi);
+    const double px = wall_axis.x() + axis_distance * cs, py = wall_axis.y() + axis_distance * sn;
+    const double dx = px - pivot.x(), dy = py - pivot.y(), L = pivot_distance;
     const double root = std::sqrt(std::max(1e-300, L * L - dx * dx - dy * dy));
-    const double vx = -sigma * rho_c * sn, vy = sigma * rho_c * cs;
+    const double vx = -turn * axis_distance * sn, vy = turn * axis_distance * cs;
     x = Vec3(px, py, pivot.z() + root);
     v = Vec3(vx, vy, -(dx * vx + dy * vy) / root);
   }
@@ -146,6 +149,216 @@ struct Deposition::Stage {
     }
   }
 };
+
+namespace {
+
+// What a stage planner decided: follow the stage it filled in, or rest where the sphere is, carried
+// by `supports` contacts.
+struct Plan {
+  bool rests = false;
+  int supports = 0;
+};
+constexpr Plan kMove{};
+Plan rest_on(int supports) { return {true, supports}; }
+
+// Roll on one pivot a: the great circle of the offset sphere in the vertical plane of the downhill
+// direction, until the contact normal is horizontal (the equator: support lost, the sphere falls).
+// Exactly on top of the pivot (forced, or no downhill component) any downhill great circle that no
+// other contact blocks will do: its azimuth is drawn; boxed in, the sphere rests on its contacts.
+Plan plan_roll_on_one(const Contact& a, const Vec3& c, const Vec3& downhill, bool forced,
+                      const std::vector<Vec3>& normals, Rng& rng, MotionStage& st) {
+  st.kind = MotionStage::Kind::arc;
+  st.arc.centre = a.point;
+  st.arc.radius = (c - a.point).norm();
+  st.arc.e1 = (c - a.point) / st.arc.radius;
+  Vec3 e2 = downhill - downhill.dot(st.arc.e1) * st.arc.e1;
+  if (forced || e2.norm() < 1e-12) {
+    bool free = false;
+    for (int attempt = 0; attempt < 64 && !free; ++attempt) {
+      const double phi = 2 * M_PI * rng.uniform();
+      e2 = Vec3(std::cos(phi), std::sin(phi), 0);
+      e2 -= e2.dot(st.arc.e1) * st.arc.e1;
+      free = true;
+      for (const Vec3& n : normals) free = free && n.dot(e2) >= -1e-8 * e2.norm();
+    }
+    if (!free) return rest_on(static_cast<int>(normals.size()));
+  }
+  st.arc.e2 = e2.normalized();
+  st.s_end = std::atan2(st.arc.e1.z(), -st.arc.e2.z());
+  if (!(st.s_end > 0)) st.s_end = 0.5 * M_PI;
+  return kMove;
+}
+
+// Roll on two: pivot a with a second pivot b (rotation about the line through both) or with a plate
+// face b (rotation about the face's normal through a). The arc ends at its lowest point or where one
+// support is lost. Exactly above the line of the supports (forced) the sphere goes either way down
+// the groove that no other contact blocks; at the bottom of the circle it rests on the two.
+Plan plan_roll_on_two(const Contact& a, const Contact& b, const Vec3& c, const Vec3& downhill, bool forced,
+                      const std::vector<Vec3>& normals, Rng& rng, MotionStage& st) {
+  st.kind = MotionStage::Kind::arc;
+  const Vec3 axis = b.shape == Shape::pivot ? Vec3((b.point - a.point).normalized()) : b.normal;
+  const Vec3 o = a.point + (c - a.point).dot(axis) * axis;  // centre of the arc: the foot of c on the axis
+  st.arc.centre = o;
+  st.arc.radius = (c - o).norm();
+  st.arc.e1 = (c - o) / st.arc.radius;
+  Vec3 e2 = axis.cross(st.arc.e1).normalized();
+  if (e2.dot(downhill) < 0) e2 = -e2;
+  if (forced) {
+    if (st.arc.e1.z() < 0) return rest_on(2);  // bottom of the circle: a genuine two-support rest
+    if (rng.uniform() < 0.5) e2 = -e2;
+    auto blocked = [&](const Vec3& t) {
+      for (const Vec3& n : normals)
+        if (n.dot(t) < -1e-8) return true;
+      return false;
+    };
+    if (blocked(e2)) e2 = -e2;
+    if (blocked(e2)) return rest_on(static_cast<int>(normals.size()));
+  }
+  st.arc.e2 = e2;
+  const Vec3& e1 = st.arc.e1;
+  const double rho = st.arc.radius;
+  const double lowest = std::min(M_PI, first_sign_change_trig(0.0, e2.z(), -e1.z(), M_PI));
+  // Descent ends at the lowest point of the circle, where the vertical velocity changes sign; the
+  // support of one contact is lost where up lies in the plane of the other's normal and the
+  // tangent: det(e_z, n_other(theta), t(theta)) = det_const + det_cos cos + det_sin sin (see
+  // first_hit.hpp). Towards a pivot p the normal is (o - p) + rho (cos e1 + sin e2): a fixed part
+  // and one that turns with the arc; a plate face's normal is fixed.
+  auto loss = [&](const Contact& other) {
+    const bool pivot = other.shape == Shape::pivot;
+    const Vec3 normal_fixed_part = pivot ? Vec3(o - other.point) : other.normal;
+    const double normal_turning_length = pivot ? rho : 0.0;
+    const double det_const = normal_turning_length * kUp.dot(e1.cross(e2));
+    const double det_cos = kUp.dot(normal_fixed_part.cross(e2)), det_sin = -kUp.dot(normal_fixed_part.cross(e1));
+    return first_sign_change_trig(det_const, det_cos, det_sin, M_PI);
+  };
+  st.s_end = std::min({lowest, loss(a), loss(b)});
+  return kMove;
+}
+
+// Roll along a wall: pivot a with a vertical cylinder b (a tube face, the outer wall or a plate's
+// vertical edge). The centre keeps its distances from the pivot and from the cylinder's axis and
+// is followed by the azimuth about that axis; the curve ends where descent stops, a support is
+// lost, or the horizontal distance to the pivot would exceed the pivot distance. If the pivot is at
+// its equator already it carries nothing: the sphere falls along the wall instead.
+Plan plan_roll_along_wall(const Contact& a, const Contact& b, const Vec3& c, const Vec3& downhill, bool forced,
+                          Rng& rng, MotionStage& st) {
+  st.kind = MotionStage::Kind::curve;
+  st.wall_axis = b.point;
+  st.pivot = a.point;
+  st.pivot_distance = (c - a.point).norm();
+  st.axis_distance = Vec3(c.x() - st.wall_axis.x(), c.y() - st.wall_axis.y(), 0).norm();
+  st.start_azimuth = std::atan2(c.y() - st.wall_axis.y(), c.x() - st.wall_axis.x());
+  const Vec3 azimuthal(-std::sin(st.start_azimuth), std::cos(st.start_azimuth), 0);
+  // The cylinder's normal points away from its axis (outside a tube face) or towards it (inside).
+  const double wall_side =
+      b.normal.dot(Vec3(c.x() - st.wall_axis.x(), c.y() - st.wall_axis.y(), 0)) >= 0 ? 1.0 : -1.0;
+  if (forced) {
+    const double dz_plus = [&] { st.turn = 1; return st.at(1e-4).z() - c.z(); }();
+    const double dz_minus = [&] { st.turn = -1; return st.at(1e-4).z() - c.z(); }();
+    if (dz_plus >= 0 && dz_minus >= 0) return rest_on(2);
+    st.turn = dz_plus < dz_minus ? 1.0 : -1.0;
+    if (dz_plus < 0 && dz_minus < 0 && rng.uniform() < 0.5) st.turn = -st.turn;
+  } else {
+    st.turn = downhill.dot(azimuthal) >= 0 ? 1.0 : -1.0;
+  }
+  // The curve exists while the horizontal distance h from the pivot stays below L. With
+  // w = axis - pivot (horizontal), h(s)^2 - L^2 = excess_const + excess_cos cos s + excess_sin sin s.
+  const double L = st.pivot_distance, rho = st.axis_distance;
+  const Vec3 radial0(std::cos(st.start_azimuth), std::sin(st.start_azimuth), 0);
+  const Vec3 w(st.wall_axis.x() - st.pivot.x(), st.wall_axis.y() - st.pivot.y(), 0);
+  const double excess_const = w.squaredNorm() + rho * rho - L * L;
+  const double excess_cos = 2 * rho * radial0.dot(w), excess_sin = 2 * rho * st.turn * azimuthal.dot(w);
+  if (excess_const + excess_cos > -1e-9 * L * L) {
+    st.kind = MotionStage::Kind::fall;
+    return kMove;
+  }
+  double s_domain = first_sign_change_trig(excess_const, excess_cos, excess_sin, M_PI);
+  // Horizontally the centre stays within L of the pivot: the azimuth can change by at most the
+  // angle of a chord 2L (guards the root finder's rare miss at a grazing start).
+  const double chord_angle = 2 * std::asin(std::min(1.0, L / std::max(rho, 1e-300)));
+  s_domain = std::min({s_domain, M_PI, chord_angle}) * (1 - 1e-9);
+  // End of the stage: descent stops or the multiplier of either support vanishes.
+  auto ends = [&](double s) {
+    Vec3 x, vel;
+    st.eval(s, x, vel);
+    const Vec3 t = vel.normalized();
+    const Vec3 n_pivot = (x - st.pivot).normalized();
+    const Vec3 n_wall = wall_side * horizontal_unit(Vec3(x.x() - st.wall_axis.x(), x.y() - st.wall_axis.y(), 0));
+    const Vec3 up_perp = kUp - kUp.dot(t) * t;
+    const double cc = n_pivot.dot(n_wall), det = 1 - cc * cc;
+    const double b0 = n_pivot.dot(up_perp), b1 = n_wall.dot(up_perp);
+    const double mu_pivot = (b0 - cc * b1) / det, mu_wall = (b1 - cc * b0) / det;
+    return std::min({mu_pivot, mu_wall, -t.z()});
+  };
+  const double s_loss = first_sign_change(ends, s_domain, 24);
+  st.s_end = std::min(s_domain, s_loss);
+  return kMove;
+}
+
+// Of three or more active supports (dependent normals), the pair whose normals are least parallel.
+void least_parallel_pair(const ConeProjection& proj, const std::vector<Vec3>& normals, int& ia, int& ib) {
+  ia = proj.active[0];
+  ib = proj.active[1];
+  const int na = static_cast<int>(proj.active.size());
+  if (na <= 2) return;
+  double best = -1;
+  for (int x = 0; x < na; ++x)
+    for (int y = x + 1; y < na; ++y) {
+      const double s = normals[proj.active[x]].cross(normals[proj.active[y]]).norm();
+      if (s > best) {
+        best = s;
+        ia = proj.active[x];
+        ib = proj.active[y];
+      }
+    }
+}
+
+// The next stage from the active supports: none, fall; one pivot, roll on it; two, roll on both
+// (or along the wall). Two vertical or flat constraints without a pivot cannot carry a sphere: fall.
+Plan plan_stage(const ConeProjection& proj, const std::vector<Contact>& contacts, const std::vector<Vec3>& normals,
+                const Vec3& c, bool forced, Rng& rng, MotionStage& st) {
+  const Vec3& downhill = proj.direction;
+  const int na = static_cast<int>(proj.active.size());
+  if (na == 0) {
+    st.kind = MotionStage::Kind::fall;
+    return kMove;
+  }
+  if (na == 1) return plan_roll_on_one(contacts[proj.active[0]], c, downhill, forced, normals, rng, st);
+  int ia, ib;
+  least_parallel_pair(proj, normals, ia, ib);
+  const Contact* a = &contacts[ia];
+  const Contact* b = &contacts[ib];
+  if (a->shape != Shape::pivot) std::swap(a, b);
+  if (a->shape != Shape::pivot) {
+    st.kind = MotionStage::Kind::fall;
+    return kMove;
+  }
+  if (b->shape == Shape::pivot || b->shape == Shape::plane)
+    return plan_roll_on_two(*a, *b, c, downhill, forced, normals, rng, st);
+  if (b->shape == Shape::cylinder) return plan_roll_along_wall(*a, *b, c, downhill, forced, rng, st);
+  st.kind = MotionStage::Kind::fall;
+  return kMove;
+}
+
+void trace_event(int events, const MotionStage& st, int active, bool forced, const Event& e,
+                 const std::vector<Contact>& contacts, const Vec3& c, const Vec3& downhill, std::size_t local,
+                 bool obstacle_is_wall) {
+  Vec3 bc;
+  double br;
+  st.bounds(bc, br);
+  std::fprintf(stderr, "ev %d kind %d na %d forced %d s_end %.3e s %.3e obst %d (%s) c %.9f %.9f %.9f\n", events,
+               static_cast<int>(st.kind), active, forced, st.s_end, e.s, e.obstacle,
+               e.obstacle >= 0 ? (obstacle_is_wall ? "wall" : "sphere") : "-", c.x(), c.y(), c.z());
+  std::fprintf(stderr, "   arc o %.6f %.6f %.6f rho %.6f e1 %.4f %.4f %.4f e2 %.4f %.4f %.4f v %.4f %.4f %.4f\n",
+               st.arc.centre.x(), st.arc.centre.y(), st.arc.centre.z(), st.arc.radius, st.arc.e1.x(), st.arc.e1.y(),
+               st.arc.e1.z(), st.arc.e2.x(), st.arc.e2.y(), st.arc.e2.z(), downhill.x(), downhill.y(), downhill.z());
+  std::fprintf(stderr, "   local %zu br %.3e bc %.6f %.6f %.6f\n", local, br, bc.x(), bc.y(), bc.z());
+  for (const Contact& ct : contacts)
+    std::fprintf(stderr, "   contact shape %d n %.6f %.6f %.6f\n", static_cast<int>(ct.shape), ct.normal.x(),
+                 ct.normal.y(), ct.normal.z());
+}
+
+}  // namespace
 
 Deposition::Deposition(WallSet walls, double r_max, double z_extent, const DropParameters& params,
                        bool reference_queue)
@@ -248,7 +461,7 @@ double Deposition::gap(const Obstacle& o, const Vec3& c, double r) const {
   return signed_distance(walls_.walls[o.id], c) - r;
 }
 
-Deposition::Contact Deposition::classify(int k, const Vec3& c, double r) const {
+Contact Deposition::classify(int k, const Vec3& c, double r) const {
   const Obstacle& o = local_[k];
   Contact ct;
   ct.obstacle = k;
@@ -379,339 +592,169 @@ void Deposition::land(Vec3& c, double t, int hit_sphere, int hit_wall, double r)
   gather(c - Vec3(0, 0, 0.25 * reach), reach, r);
 }
 
+void Deposition::fall(Vec3& c, double r) {
+  int hit_sphere, hit_wall;
+  const double t = fall_hit(c, r, hit_sphere, hit_wall);
+  land(c, t, hit_sphere, hit_wall, r);
+}
+
+int Deposition::find_contacts(Vec3& c, double r, std::vector<Contact>& contacts) {
+  const double tol = params_.tolerance * r;
+  contacts.clear();
+  normals_.clear();
+  if (!covers(c, c) || gather_r_ != r) gather(c, r_max_ + r, r);
+  gaps_.resize(local_.size());
+  double worst = 0;
+  for (int k = 0; k < static_cast<int>(local_.size()); ++k) {
+    gaps_[k] = near_gap(local_[k], c, r, tol);
+    worst = std::min(worst, gaps_[k]);
+  }
+  int corrections = 0;
+  if (worst < -0.05 * tol) {  // a missed or approximate event left an overlap: push out first
+    corrections = push_out(c, r);
+    for (int k = 0; k < static_cast<int>(local_.size()); ++k) gaps_[k] = near_gap(local_[k], c, r, tol);
+  }
+  for (int k = 0; k < static_cast<int>(local_.size()); ++k)
+    if (gaps_[k] <= tol) {
+      contacts.push_back(classify(k, c, r));
+      normals_.push_back(contacts.back().normal);
+    }
+  return corrections;
+}
+
+bool Deposition::overlap_free(double tol) const {
+  for (const double g : gaps_)
+    if (g < -0.5 * tol) return false;
+  return true;
+}
+
+Event Deposition::next_event(const MotionStage& st, const Vec3& c, double r) {
+  const double tol = params_.tolerance * r;
+  // Make sure every obstacle the path can meet is in the local list.
+  Vec3 bc;
+  double br;
+  st.bounds(bc, br);
+  if (!covers(bc - Vec3::Constant(br), bc + Vec3::Constant(br))) {
+    gather(bc, std::max(br, 0.75 * (r_max_ + r)), r);
+    gaps_.resize(local_.size());
+    for (int k = 0; k < static_cast<int>(local_.size()); ++k) gaps_[k] = near_gap(local_[k], c, r, tol);
+  }
+
+  queue_.clear();
+  queue_.push({st.s_end, Event::Kind::stage_end, -1});
+  // Obstacles without a closed form are followed by sampling their gap along the path; the
+  // sample positions are the stage's, computed once (on first need) and shared by all of them.
+  const int samples = st.kind == MotionStage::Kind::arc ? 10 : 24;
+  sample_x_.clear();
+  auto ensure_samples = [&] {
+    if (!sample_x_.empty()) return;
+    sample_x_.resize(samples + 1);
+    sample_v_.resize(samples + 1);
+    for (int i = 0; i <= samples; ++i) st.eval(st.s_end * i / samples, sample_x_[i], sample_v_[i]);
+    g_at_.resize(samples + 1);
+    dg_at_.resize(samples + 1);
+  };
+  // First entry of a gap function g(position, velocity, dg) along the sampled path.
+  auto sampled_entry = [&](auto&& gap_along) {
+    ensure_samples();
+    for (int i = 0; i <= samples; ++i) g_at_[i] = gap_along(sample_x_[i], sample_v_[i], dg_at_[i]);
+    return first_entry_sampled(
+        [&](double x, double& dg) {
+          Vec3 p, vel;
+          st.eval(x, p, vel);
+          return gap_along(p, vel, dg);
+        },
+        g_at_.data(), dg_at_.data(), st.s_end, samples, tol);
+  };
+  for (int k = 0; k < static_cast<int>(local_.size()); ++k) {
+    const Obstacle& o = local_[k];
+    const bool touching = gaps_[k] <= tol;
+    double s = kNoHit;
+    if (!o.is_wall) {
+      const double reach_o = br + o.L;
+      if ((o.q - bc).squaredNorm() > reach_o * reach_o) continue;
+      if (st.kind == MotionStage::Kind::arc) {
+        s = first_hit_circle_sphere(st.arc, st.s_end, o.q, o.L, touching);
+      } else {
+        s = sampled_entry([&](const Vec3& p, const Vec3& vel, double& dg) {
+          const Vec3 d = p - o.q;
+          const double n = d.norm();
+          dg = d.dot(vel) / n;
+          return n - o.L;
+        });
+      }
+    } else {
+      const Wall& w = walls_.walls[o.id];
+      if (std::holds_alternative<Floor>(w) && st.kind == MotionStage::Kind::arc) {
+        s = first_hit_circle_plane(st.arc, st.s_end, kUp, r, touching);
+      } else {
+        if (fast_wall_point(w, bc).distance - r > br + tol) continue;
+        s = sampled_entry([&](const Vec3& p, const Vec3& vel, double& dg) {
+          const WallPoint wp = fast_wall_point(w, p);
+          dg = wp.normal.dot(vel);
+          return wp.distance - r;
+        });
+      }
+    }
+    if (s <= st.s_end) queue_.push({s, Event::Kind::contact, k});
+  }
+  return queue_.pop();
+}
+
 Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
   const double tol = params_.tolerance * r;
-  const double reach = r_max_ + r;
   Placement out;
   Vec3 c = start;
   gather_half_ = -1;
   std::vector<Contact> contacts;
-  std::vector<Vec3>& normals = normals_;
-  std::vector<double>& gaps = gaps_;
+  // The result when the sphere stops where it is: accepted only without overlap (a push-out that did
+  // not converge, the approximate groove along a rim, is not; the sphere is then re-dropped).
+  auto rest = [&](int supports, bool on_flat) {
+    out.centre = c;
+    if (!overlap_free(tol)) return out;
+    out.rested = true;
+    out.supports = supports;
+    out.on_flat = on_flat;
+    return out;
+  };
 
-  bool released = true;  // at the release point nothing is touched: fall at once
+  ++out.events;  // at the release point nothing is touched: fall at once
+  fall(c, r);
   for (;;) {
-    contacts.clear();
-    normals.clear();
-    if (released) {
-      released = false;
-      ++out.events;
-      int hit_sphere, hit_wall;
-      const double t = fall_hit(c, r, hit_sphere, hit_wall);
-      land(c, t, hit_sphere, hit_wall, r);
-      continue;
-    }
-    // Touched obstacles at the current position.
-    if (!covers(c, c) || gather_r_ != r) gather(c, reach, r);
-    gaps.resize(local_.size());
-    double worst = 0;
-    for (int k = 0; k < static_cast<int>(local_.size()); ++k) {
-      gaps[k] = near_gap(local_[k], c, r, tol);
-      worst = std::min(worst, gaps[k]);
-    }
-    if (worst < -0.05 * tol) {  // a missed or approximate event left an overlap: push out first
-      out.overlap_corrections += push_out(c, r);
-      for (int k = 0; k < static_cast<int>(local_.size()); ++k) gaps[k] = near_gap(local_[k], c, r, tol);
-    }
-    for (int k = 0; k < static_cast<int>(local_.size()); ++k)
-      if (gaps[k] <= tol) {
-        contacts.push_back(classify(k, c, r));
-        normals.push_back(contacts.back().normal);
-      }
-    const ConeProjection proj = project_gravity(normals);
-    // A rest must be overlap-free; a push-out that did not converge (the approximate groove along
-    // a rim) is not accepted: the sphere is re-dropped instead, and counted.
-    auto rest_ok = [&] {
-      out.centre = c;
-      for (const double g : gaps)
-        if (g < -0.5 * tol) return false;
-      return true;
-    };
-
+    out.overlap_corrections += find_contacts(c, r, contacts);
+    const ConeProjection proj = project_gravity(normals_);
     // Contacts count as touching within the tolerance; make the active ones exact before moving
     // on their constraint manifold (a few Gauss-Seidel passes; the normals barely change).
     if (!proj.active.empty() && !proj.at_rest()) {
       for (int pass = 0; pass < 3; ++pass)
         for (int a : proj.active) snap(local_[contacts[a].obstacle], c, r);
     }
-    Stage st;
-    st.c0 = c;
-    bool forced = false;  // a degenerate equilibrium left in a random direction
-    Vec3 v = proj.direction;
-    const int na = static_cast<int>(proj.active.size());
+    // Rest test: gravity inside the cone of the contact normals, carried by a flat support or by
+    // three contacts. With one or two other supports the equilibrium is degenerate (exactly on top
+    // of a sphere, exactly above the line of two) and is left in a drawn direction ("forced").
+    const int active = static_cast<int>(proj.active.size());
+    bool forced = false;
     if (proj.at_rest()) {
       bool flat = false;
       for (int a : proj.active) flat = flat || contacts[a].shape == Shape::flat;
-      if (flat || na >= 3) {
-        // A rest must be overlap-free; a push-out that did not converge (the approximate groove
-        // along a rim) is not accepted: the sphere is re-dropped instead, and counted.
-        if (!rest_ok()) return out;
-        out.rested = true;
-        out.centre = c;
-        out.supports = na;
-        out.on_flat = flat;
-        return out;
-      }
+      if (flat || active >= 3) return rest(active, flat);
       forced = true;
     }
     if (out.events >= params_.max_events_per_sphere) break;  // no rest within the bound
 
-    if (na == 0) {
-      st.kind = Stage::Kind::fall;
-    } else if (na == 1) {
-      const Contact& a = contacts[proj.active[0]];
-      st.kind = Stage::Kind::arc;
-      st.arc.centre = a.point;
-      st.arc.radius = (c - a.point).norm();
-      st.arc.e1 = (c - a.point) / st.arc.radius;
-      Vec3 e2 = v - v.dot(st.arc.e1) * st.arc.e1;
-      if (forced || e2.norm() < 1e-12) {
-        // Exactly on top of a support: any downhill great circle that no other contact blocks;
-        // draw its azimuth.
-        bool free = false;
-        for (int attempt = 0; attempt < 64 && !free; ++attempt) {
-          const double phi = 2 * M_PI * rng.uniform();
-          e2 = Vec3(std::cos(phi), std::sin(phi), 0);
-          e2 -= e2.dot(st.arc.e1) * st.arc.e1;
-          free = true;
-          for (const Vec3& n : normals) free = free && n.dot(e2) >= -1e-8 * e2.norm();
-        }
-        if (!free) {  // boxed in: a rest against the other contacts
-          if (!rest_ok()) return out;
-          out.rested = true;
-          out.centre = c;
-          out.supports = static_cast<int>(contacts.size());
-          return out;
-        }
-      }
-      st.arc.e2 = e2.normalized();
-      // Support lost at the equator of the offset sphere (contact normal horizontal).
-      st.s_end = std::atan2(st.arc.e1.z(), -st.arc.e2.z());
-      if (!(st.s_end > 0)) st.s_end = 0.5 * M_PI;
-    } else {
-      // Two active supports (three only with dependent normals: keep the least parallel pair).
-      int ia = proj.active[0], ib = proj.active[1];
-      if (na > 2) {
-        double best = -1;
-        for (int x = 0; x < na; ++x)
-          for (int y = x + 1; y < na; ++y) {
-            const double s = normals[proj.active[x]].cross(normals[proj.active[y]]).norm();
-            if (s > best) { best = s; ia = proj.active[x]; ib = proj.active[y]; }
-          }
-      }
-      const Contact* a = &contacts[ia];
-      const Contact* b = &contacts[ib];
-      if (a->shape != Shape::pivot) std::swap(a, b);
-      if (a->shape != Shape::pivot) {
-        // Two vertical or flat constraints cannot carry a sphere: fall (defensive).
-        st.kind = Stage::Kind::fall;
-      } else if (b->shape == Shape::pivot || b->shape == Shape::plane) {
-        st.kind = Stage::Kind::arc;
-        Vec3 axis, o;
-        if (b->shape == Shape::pivot) {
-          axis = (b->point - a->point).normalized();
-          o = a->point + (c - a->point).dot(axis) * axis;
-        } else {
-          axis = b->normal;
-          o = a->point + (c - a->point).dot(axis) * axis;
-        }
-        st.arc.centre = o;
-        st.arc.radius = (c - o).norm();
-        st.arc.e1 = (c - o) / st.arc.radius;
-        Vec3 e2 = axis.cross(st.arc.e1).normalized();
-        if (e2.dot(v) < 0) e2 = -e2;
-        if (forced) {
-          if (st.arc.e1.z() < 0) {  // bottom of the circle: a genuine two-support rest
-            if (!rest_ok()) return out;
-            out.rested = true;
-            out.centre = c;
-            out.supports = 2;
-            return out;
-          }
-          // Exactly above the line of the two supports: either way down the groove that no other
-          // contact blocks.
-          if (rng.uniform() < 0.5) e2 = -e2;
-          auto blocked = [&](const Vec3& t) {
-            for (const Vec3& n : normals)
-              if (n.dot(t) < -1e-8) return true;
-            return false;
-          };
-          if (blocked(e2)) e2 = -e2;
-          if (blocked(e2)) {
-            if (!rest_ok()) return out;
-            out.rested = true;
-            out.centre = c;
-            out.supports = static_cast<int>(contacts.size());
-            return out;
-          }
-        }
-        st.arc.e2 = e2;
-        const Vec3& e1 = st.arc.e1;
-        const double rho = st.arc.radius;
-        double s_end = std::min(M_PI, first_sign_change_trig(0.0, e2.z(), -e1.z(), M_PI));
-        // Support of one contact is lost where up lies in the plane of the other's normal and the
-        // tangent: det(e_z, n_other(theta), t(theta)) = A + B cos + C sin (see first_hit.hpp).
-        auto loss = [&](const Contact* other) {
-          Vec3 w0;
-          double rho_p;
-          if (other->shape == Shape::pivot) { w0 = o - other->point; rho_p = rho; }
-          else { w0 = other->normal; rho_p = 0.0; }
-          const double A = rho_p * kUp.dot(e1.cross(e2));
-          const double B = kUp.dot(w0.cross(e2)), C = -kUp.dot(w0.cross(e1));
-          return first_sign_change_trig(A, B, C, M_PI);
-        };
-        s_end = std::min({s_end, loss(a), loss(b)});
-        st.s_end = s_end;
-      } else if (b->shape == Shape::cylinder) {
-        st.kind = Stage::Kind::curve;
-        st.axis = b->point;
-        st.pivot = a->point;
-        st.L = (c - a->point).norm();
-        st.rho_c = Vec3(c.x() - st.axis.x(), c.y() - st.axis.y(), 0).norm();
-        st.psi0 = std::atan2(c.y() - st.axis.y(), c.x() - st.axis.x());
-        const Vec3 az(-std::sin(st.psi0), std::cos(st.psi0), 0);
-        const double sgn_n = b->normal.dot(Vec3(c.x() - st.axis.x(), c.y() - st.axis.y(), 0)) >= 0 ? 1.0 : -1.0;
-        if (forced) {
-          const double dz_plus = [&] { st.sigma = 1; return st.at(1e-4).z() - c.z(); }();
-          const double dz_minus = [&] { st.sigma = -1; return st.at(1e-4).z() - c.z(); }();
-          if (dz_plus >= 0 && dz_minus >= 0) {
-            if (!rest_ok()) return out;
-            out.rested = true;
-            out.centre = c;
-            out.supports = 2;
-            return out;
-          }
-          st.sigma = dz_plus < dz_minus ? 1.0 : -1.0;
-          if (dz_plus < 0 && dz_minus < 0 && rng.uniform() < 0.5) st.sigma = -st.sigma;
-        } else {
-          st.sigma = v.dot(az) >= 0 ? 1.0 : -1.0;
-        }
-        // The curve exists while the horizontal distance to the pivot stays below L.
-        const Vec3 u0(std::cos(st.psi0), std::sin(st.psi0), 0);
-        const Vec3 w(st.axis.x() - st.pivot.x(), st.axis.y() - st.pivot.y(), 0);
-        const double K = w.squaredNorm() + st.rho_c * st.rho_c - st.L * st.L;
-        const double Bd = 2 * st.rho_c * u0.dot(w), Cd = 2 * st.rho_c * st.sigma * az.dot(w);
-        if (K + Bd > -1e-9 * st.L * st.L) {
-          // The pivot is at its equator: it no longer carries; the sphere falls along the wall.
-          st.kind = Stage::Kind::fall;
-        }
-        double s_dom = first_sign_change_trig(K, Bd, Cd, M_PI);
-        // Horizontally the centre stays within L of the pivot: the azimuth can change by at most
-        // the angle of a chord 2L (guards the root finder's rare miss at a grazing start).
-        const double chord_angle = 2 * std::asin(std::min(1.0, st.L / std::max(st.rho_c, 1e-300)));
-        s_dom = std::min({s_dom, M_PI, chord_angle}) * (1 - 1e-9);
-        // End of the stage: descent stops or a multiplier vanishes.
-        auto ends = [&](double s) {
-          Vec3 x, vel;
-          st.eval(s, x, vel);
-          const Vec3 t = vel.normalized();
-          const Vec3 na_ = (x - st.pivot).normalized();
-          const Vec3 nb_ = sgn_n * horizontal_unit(Vec3(x.x() - st.axis.x(), x.y() - st.axis.y(), 0));
-          const Vec3 up_perp = kUp - kUp.dot(t) * t;
-          const double cc = na_.dot(nb_), det = 1 - cc * cc;
-          const double b0 = na_.dot(up_perp), b1 = nb_.dot(up_perp);
-          const double mu_a = (b0 - cc * b1) / det, mu_b = (b1 - cc * b0) / det;
-          return std::min({mu_a, mu_b, -t.z()});
-        };
-        const double s_loss = first_sign_change(ends, s_dom, 24);
-        st.s_end = std::min(s_dom, s_loss);
-      } else {
-        st.kind = Stage::Kind::fall;
-      }
-    }
-
+    MotionStage st;
+    st.c0 = c;
+    const Plan plan = plan_stage(proj, contacts, normals_, c, forced, rng, st);
+    if (plan.rests) return rest(plan.supports, false);
     ++out.events;
-    if (st.kind == Stage::Kind::fall) {
-      int hit_sphere, hit_wall;
-      const double t = fall_hit(c, r, hit_sphere, hit_wall);
-      land(c, t, hit_sphere, hit_wall, r);
+    if (st.kind == MotionStage::Kind::fall) {
+      fall(c, r);
       continue;
     }
-
-    // Arc or curve: make sure every obstacle the path can meet is in the local list.
-    Vec3 bc;
-    double br;
-    st.bounds(bc, br);
-    if (!covers(bc - Vec3::Constant(br), bc + Vec3::Constant(br))) {
-      gather(bc, std::max(br, 0.75 * reach), r);
-      gaps.resize(local_.size());
-      for (int k = 0; k < static_cast<int>(local_.size()); ++k) gaps[k] = near_gap(local_[k], c, r, tol);
-    }
-
-    queue_.clear();
-    queue_.push({st.s_end, Event::Kind::stage_end, -1});
-    // Obstacles without a closed form are followed by sampling their gap along the path; the
-    // sample positions are the stage's, computed once (on first need) and shared by all of them.
-    const int samples = st.kind == Stage::Kind::arc ? 10 : 24;
-    sample_x_.clear();
-    auto ensure_samples = [&] {
-      if (!sample_x_.empty()) return;
-      sample_x_.resize(samples + 1);
-      sample_v_.resize(samples + 1);
-      for (int i = 0; i <= samples; ++i) st.eval(st.s_end * i / samples, sample_x_[i], sample_v_[i]);
-      g_at_.resize(samples + 1);
-      dg_at_.resize(samples + 1);
-    };
-    for (int k = 0; k < static_cast<int>(local_.size()); ++k) {
-      const Obstacle& o = local_[k];
-      const bool touching = gaps[k] <= tol;
-      double s = kNoHit;
-      if (!o.is_wall) {
-        const double reach_o = br + o.L;
-        if ((o.q - bc).squaredNorm() > reach_o * reach_o) continue;
-        if (st.kind == Stage::Kind::arc) {
-          s = first_hit_circle_sphere(st.arc, st.s_end, o.q, o.L, touching);
-        } else {
-          auto sphere_gap = [&](const Vec3& p, const Vec3& vel, double& dg) {
-            const Vec3 d = p - o.q;
-            const double n = d.norm();
-            dg = d.dot(vel) / n;
-            return n - o.L;
-          };
-          ensure_samples();
-          for (int i = 0; i <= samples; ++i) g_at_[i] = sphere_gap(sample_x_[i], sample_v_[i], dg_at_[i]);
-          s = first_entry_sampled(
-              [&](double x, double& dg) {
-                Vec3 p, vel;
-                st.eval(x, p, vel);
-                return sphere_gap(p, vel, dg);
-              },
-              g_at_.data(), dg_at_.data(), st.s_end, samples, tol);
-        }
-      } else {
-        const Wall& w = walls_.walls[o.id];
-        if (std::holds_alternative<Floor>(w) && st.kind == Stage::Kind::arc) {
-          s = first_hit_circle_plane(st.arc, st.s_end, kUp, r, touching);
-        } else {
-          if (fast_wall_point(w, bc).distance - r > br + tol) continue;
-          auto wall_gap = [&](const Vec3& p, const Vec3& vel, double& dg) {
-            const WallPoint wp = fast_wall_point(w, p);
-            dg = wp.normal.dot(vel);
-            return wp.distance - r;
-          };
-          ensure_samples();
-          for (int i = 0; i <= samples; ++i) g_at_[i] = wall_gap(sample_x_[i], sample_v_[i], dg_at_[i]);
-          s = first_entry_sampled(
-              [&](double x, double& dg) {
-                Vec3 p, vel;
-                st.eval(x, p, vel);
-                return wall_gap(p, vel, dg);
-              },
-              g_at_.data(), dg_at_.data(), st.s_end, samples, tol);
-        }
-      }
-      if (s <= st.s_end) queue_.push({s, Event::Kind::contact, k});
-    }
-    const Event e = queue_.pop();
-    if (trace_on()) {
-      std::fprintf(stderr, "ev %d kind %d na %d forced %d s_end %.3e s %.3e obst %d (%s) c %.9f %.9f %.9f\n",
-                   out.events, static_cast<int>(st.kind), na, forced, st.s_end, e.s, e.obstacle,
-                   e.obstacle >= 0 ? (local_[e.obstacle].is_wall ? "wall" : "sphere") : "-", c.x(), c.y(), c.z());
-      std::fprintf(stderr, "   arc o %.6f %.6f %.6f rho %.6f e1 %.4f %.4f %.4f e2 %.4f %.4f %.4f v %.4f %.4f %.4f\n", st.arc.centre.x(), st.arc.centre.y(), st.arc.centre.z(), st.arc.radius, st.arc.e1.x(), st.arc.e1.y(), st.arc.e1.z(), st.arc.e2.x(), st.arc.e2.y(), st.arc.e2.z(), v.x(), v.y(), v.z());
-      std::fprintf(stderr, "   local %zu br %.3e bc %.6f %.6f %.6f\n", local_.size(), br, bc.x(), bc.y(), bc.z());
-      for (const Contact& ct : contacts)
-        std::fprintf(stderr, "   contact shape %d n %.6f %.6f %.6f\n", static_cast<int>(ct.shape), ct.normal.x(), ct.normal.y(), ct.normal.z());
-    }
+    const Event e = next_event(st, c, r);
+    if (trace_on())
+      trace_event(out.events, st, active, forced, e, contacts, c, proj.direction, local_.size(),
+                  e.obstacle >= 0 && local_[e.obstacle].is_wall);
     c = st.at(e.s);
     if (e.kind == Event::Kind::contact) snap(local_[e.obstacle], c, r);
   }

@@ -25,6 +25,10 @@ struct Placement {
   int overlap_corrections = 0;  // post-move push-outs (a missed event; expected 0)
 };
 
+// A contact of the settling sphere and one motion stage of its centre (defined in deposition.cpp).
+struct Contact;
+struct MotionStage;
+
 // drop_pack with the choice of event queue: the sorted-vector reference must give the same packing.
 DropResult pack(const Scene& scene, const std::vector<double>& radii, const Progress& progress,
                 bool reference_queue);
@@ -64,9 +68,6 @@ class Deposition {
     Vec3 q = Vec3::Zero();  // sphere centre
     double L = 0;  // offset radius R + r for spheres, r for walls
   };
-  struct Contact;
-  struct Stage;
-
   void gather(const Vec3& centre, double half, double r);
   bool covers(const Vec3& lo, const Vec3& hi) const;
   double gap(const Obstacle& o, const Vec3& c, double r) const;
@@ -76,6 +77,16 @@ class Deposition {
   int push_out(Vec3& c, double r) const;
   void land(Vec3& c, double t, int hit_sphere, int hit_wall, double r);
   double fall_hit(const Vec3& c0, double r, int& obstacle_sphere, int& obstacle_wall) const;
+
+  // The stages of settle(). fall: down the vertical ray to the first obstacle, landed on it.
+  void fall(Vec3& c, double r);
+  // The obstacles touching a sphere of radius r at c (into contacts and normals_; gaps_ of every
+  // gathered obstacle), after pushing c out of any overlap; returns the push-outs made.
+  int find_contacts(Vec3& c, double r, std::vector<Contact>& contacts);
+  // A rest is accepted only without an overlap deeper than half the tolerance (gaps_ at the rest).
+  bool overlap_free(double tol) const;
+  // The earliest event along a rolling stage: a new contact or the stage's end.
+  Event next_event(const MotionStage& stage, const Vec3& c, double r);
 
   WallSet walls_;
   double r_max_;
