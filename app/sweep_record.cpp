@@ -102,6 +102,8 @@ SweepRecord sweep_record_from_json(const nlohmann::json& j) {
   for (const nlohmann::json& c : j.at("cells"))
     r.cells.push_back({c.at("name").get<std::string>(), number(c, "porosity"), c.at("accessible").get<bool>()});
   r.scene = j.at("scene");
+  // Records saved while the echo still had drop.release_height (it never changed a packing) resume.
+  if (r.scene.is_object() && r.scene.contains("drop")) r.scene["drop"].erase("release_height");
   return r;
 }
 

@@ -87,7 +87,10 @@ struct DropParameters {
   double tolerance = 2e-9;         // relative to the radius
   int max_events_per_sphere = 2000;
   int max_redrops = 20;
-  double release_height = 0.0;     // [m] above the current bed top; 0 = one largest diameter
+  // A scene file set drop.release_height. Accepted so that older files still load, with no effect:
+  // a sphere's fall starts just above whatever it can meet, and without inertia the starting height
+  // does not change the packing (resolve warns).
+  bool release_height_given = false;
 };
 
 struct AnalysisParameters {

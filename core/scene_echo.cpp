@@ -109,7 +109,7 @@ std::string to_toml(const Scene& s) {
 
   o << "\n[drop]\ntolerance = " << format_double(s.drop.tolerance)
     << "\nmax_events_per_sphere = " << s.drop.max_events_per_sphere << "\nmax_redrops = " << s.drop.max_redrops
-    << "\nrelease_height = " << format_double(s.drop.release_height) << "  # 0 = largest diameter\n";
+    << "\n";
 
   const AnalysisParameters& a = s.analysis;
   o << "\n[analysis]\nporosity_method = \"" << porosity_method_name(a.porosity_method)
@@ -154,7 +154,7 @@ nlohmann::json to_json(const Scene& s) {
         {"gravity", d.gravity}}},
       {"drop",
        {{"tolerance", s.drop.tolerance}, {"max_events_per_sphere", s.drop.max_events_per_sphere},
-        {"max_redrops", s.drop.max_redrops}, {"release_height", s.drop.release_height}}},
+        {"max_redrops", s.drop.max_redrops}}},
       {"analysis",
        {{"porosity_method", porosity_method_name(a.porosity_method)}, {"window_height", a.window_height},
         {"window_count", a.window_count}, {"mc_points", a.mc_points}, {"profile_bin", a.profile_bin},

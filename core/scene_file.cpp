@@ -210,7 +210,9 @@ void read_drop(const Section& s, DropParameters& d) {
   s.number("tolerance", d.tolerance);
   s.integer("max_events_per_sphere", d.max_events_per_sphere);
   s.integer("max_redrops", d.max_redrops);
-  s.length("release_height", d.release_height);
+  double ignored = 0.0;  // checked as a length, then only noted (DropParameters::release_height_given)
+  s.length("release_height", ignored);
+  d.release_height_given = s.node("release_height") != nullptr;
 }
 
 void read_analysis(const Section& s, AnalysisParameters& a) {

@@ -10,6 +10,7 @@
 //                name, youngs_modulus, poisson_ratio, density
 //   [contact.particle_particle], [contact.particle_wall]  friction, restitution
 //   [dem], [drop], [analysis]  the fields of DemParameters, DropParameters, AnalysisParameters
+//                (drop.release_height of older files is accepted and has no effect; resolve warns)
 // The result is raw (unresolved): pass it to resolve(). Every error is an InputError naming the key.
 #include <string>
 #include <string_view>

@@ -287,8 +287,9 @@ Scene resolve(Scene s) {
   require_positive("drop.tolerance", drop.tolerance, "");
   if (drop.max_events_per_sphere < 1) throw InputError("drop.max_events_per_sphere", "must be at least 1");
   if (drop.max_redrops < 0) throw InputError("drop.max_redrops", "must not be negative");
-  require_non_negative("drop.release_height", drop.release_height);
-  if (drop.release_height == 0) drop.release_height = max_diameter(s.sizes);
+  if (drop.release_height_given)
+    s.warnings.push_back("drop.release_height has no effect: a drop sphere starts just above whatever it can meet "
+                         "(without inertia the starting height does not change the packing)");
 
   AnalysisParameters& an = s.analysis;
   require_positive("analysis.window_height", an.window_height);

@@ -31,8 +31,7 @@ struct DropResult {
 // if scene.amount.fill_height is set, once the bed level (median column top) reaches it.
 // Throws InputError("particles", ...) when no admissible entry position exists for some radius.
 // Every sphere's fall starts just above the highest sphere or wall top it could meet: without inertia
-// the first contact is the same from any height, so scene.drop.release_height does not change the
-// packing (kept for the scene file; the DEM packer's insertion height is a different matter).
+// the first contact is the same from any height, so no release height is needed.
 DropResult drop_pack(const Scene& scene, const std::vector<double>& radii,
                      const Progress& progress = {});
 

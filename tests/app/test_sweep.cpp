@@ -208,6 +208,15 @@ TEST_CASE("packbed sweep resumes: only the missing design is packed and the tabl
   CHECK(third.code == 0);
   CHECK(third.err.find("0 to pack") != std::string::npos);
 
+  // A record saved while the scene echo still had drop.release_height (it had no effect) resumes.
+  nlohmann::json record = nlohmann::json::parse(slurp(b / "designs" / "i0_p0_drop.json"));
+  REQUIRE_FALSE(record["scene"]["drop"].contains("release_height"));
+  record["scene"]["drop"]["release_height"] = 0.0035;
+  std::ofstream(b / "designs" / "i0_p0_drop.json") << record.dump(2);
+  const auto old_record = run_packbed(grid + " --out '" + b.string() + "'");
+  CHECK(old_record.code == 0);
+  CHECK(old_record.err.find("0 to pack") != std::string::npos);
+
   // A directory saved before an option existed (no "friction" key) still resumes while it is unset.
   nlohmann::json saved_args = nlohmann::json::parse(slurp(b / "sweep_args.json"));
   REQUIRE(saved_args.contains("friction"));

@@ -111,6 +111,25 @@ TEST_CASE("syntax, type and choice errors", "[unit]") {
   CHECK_THAT(error_of("seed = -1\n"), Catch::Contains("seed: must not be negative"));
 }
 
+TEST_CASE("drop.release_height of older files is accepted, has no effect and says so", "[unit]") {
+  const std::string current = to_toml(preset_scene("b"));
+  std::string old_file = current;
+  const std::string anchor = "max_redrops = 20\n";
+  REQUIRE(old_file.find(anchor) != std::string::npos);
+  old_file.replace(old_file.find(anchor), anchor.size(), anchor + "release_height = 0.01\n");
+  const Scene raw = parse_scene_toml(old_file, "old.toml");
+  CHECK(raw.drop.release_height_given);
+  const Scene resolved = resolve(raw), without = resolve(parse_scene_toml(current, "new.toml"));
+  CHECK_FALSE(without.drop.release_height_given);
+  // The same scene as without the key, one warning more, and the echo no longer has it.
+  CHECK(inputs(resolved) == inputs(without));
+  REQUIRE(resolved.warnings.size() == without.warnings.size() + 1);
+  CHECK_THAT(resolved.warnings.back(), Catch::Contains("drop.release_height has no effect"));
+  CHECK_THAT(current, !Catch::Contains("release_height"));
+  // Still read as a length.
+  CHECK_THAT(error_of("[drop]\nrelease_height = \"high\"\n"), Catch::Contains("drop.release_height"));
+}
+
 TEST_CASE("unreadable scene file names the path", "[unit]") {
   const std::string path = "/nonexistent/dir/scene.toml";
   try {
@@ -161,7 +180,7 @@ TEST_CASE("every field survives echo and reload", "[unit]") {
   s.particle_wall = {0.6, 0.7};
   DemParameters& d = s.dem;
   d = {1e-6, 0.1, DemParameters::Pouring::cloud, 5e4, 0.05, 0.09, 0.3, 2e-9, 0.02, 0.05, 2.0, 1e-4, 9.0};
-  s.drop = {3e-9, 500, 7, 0.004};
+  s.drop = {3e-9, 500, 7};
   s.analysis = {AnalysisParameters::PorosityMethod::mc, 0.02, 3, 12345, 1e-4, false};
 
   const Scene back = parse_scene_toml(to_toml(s), "all.toml");

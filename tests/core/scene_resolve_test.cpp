@@ -67,7 +67,6 @@ TEST_CASE("resolve fills heights, radii, angles and the count", "[unit]") {
   CHECK(r.dem.dt == Approx(0.15 * rayleigh_time(r.particle_material, 1.25e-3)));
   CHECK(r.dem.insertion_z_max <= r.container.height);
   CHECK(r.dem.insertion_z_min < r.dem.insertion_z_max);
-  CHECK(r.drop.release_height == Approx(3.5e-3));
 
   // Resolving a resolved scene changes nothing.
   const Scene again = resolve(r);
