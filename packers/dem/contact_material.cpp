@@ -30,9 +30,4 @@ HertzHistory::Params hertz_history_params(const Material& a, const Material& b, 
   return p;
 }
 
-double rayleigh_time(double radius, const Material& m) {
-  const double shear = m.youngs_modulus / (2 * (1 + m.poisson_ratio));
-  return M_PI * radius * std::sqrt(m.density / shear) / (0.1631 * m.poisson_ratio + 0.8766);
-}
-
 }  // namespace packbed::dem

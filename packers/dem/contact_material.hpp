@@ -14,7 +14,4 @@ double damping_beta(double restitution);
 
 HertzHistory::Params hertz_history_params(const Material& a, const Material& b, const ContactLaw& law);
 
-// Rayleigh time of a sphere: t_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = Y / (2(1+nu)).
-double rayleigh_time(double radius, const Material& m);
-
 }  // namespace packbed::dem

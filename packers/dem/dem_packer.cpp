@@ -7,6 +7,7 @@
 
 #include "core/input_error.hpp"
 #include "core/rng.hpp"
+#include "core/scene_resolve.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/dem/contact_material.hpp"
 #include "packers/dem/insertion.hpp"
@@ -50,7 +51,7 @@ void check_inputs(const Scene& scene, const std::vector<double>& radii, int thre
 // under-resolution warning.
 void choose_time_step(const Scene& scene, double r_min, DemStats& st) {
   const DemParameters& prm = scene.dem;
-  st.rayleigh_time_s = dem::rayleigh_time(r_min, scene.particle_material);
+  st.rayleigh_time_s = rayleigh_time(scene.particle_material, r_min);
   st.dt_s = prm.dt > 0 ? prm.dt : prm.rayleigh_fraction * st.rayleigh_time_s;
   if (st.dt_s > 0.2 * st.rayleigh_time_s)
     st.warnings.push_back("dt = " + fmt(st.dt_s) + " s is " + fmt(st.dt_s / st.rayleigh_time_s) +

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/scene_resolve.hpp"
 #include "core/vec.hpp"
 #include "packers/dem/contact_material.hpp"
 #include "packers/dem/insertion.hpp"
@@ -102,7 +103,7 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
   const double r_max = *std::max_element(radii.begin(), radii.end());
   const double d_min = 2 * r_min;
   const double R = scene.container.diameter / 2;
-  const double t_rayleigh = dem::rayleigh_time(r_min, scene.particle_material);
+  const double t_rayleigh = rayleigh_time(scene.particle_material, r_min);
   const double dt = prm.dt > 0 ? prm.dt : prm.rayleigh_fraction * t_rayleigh;
   const double skin = prm.skin > 0 ? prm.skin : 0.1 * d_min;
   const bool rain = prm.pouring == DemParameters::Pouring::rain;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/scene.hpp"
+#include "core/scene_resolve.hpp"  // rayleigh_time
 #include "geometry/wall_set.hpp"
 #include "packers/dem/contact_material.hpp"
 #include "packers/dem/stepper.hpp"

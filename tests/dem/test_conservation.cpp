@@ -52,7 +52,7 @@ TEST_CASE("Elastic frictionless spheres in a cylinder conserve energy", "[physic
   walls.walls = {Floor{}, OuterWall{walls.radius}};
   const auto p0 = params(0.0, 1.0);
   const double r0 = 1e-3, g = 9.81;
-  Stepper<HertzHistory> s(walls, p0, p0, settings(0.05 * rayleigh_time(r0, glass()), Vec3(0, 0, -g)), 12);
+  Stepper<HertzHistory> s(walls, p0, p0, settings(0.05 * rayleigh_time(glass(), r0), Vec3(0, 0, -g)), 12);
   Rng rng(3);
   for (int i = 0; i < 12; ++i)
     s.add(Vec3(rng.uniform(-1.5e-3, 1.5e-3), rng.uniform(-1.5e-3, 1.5e-3), 1.2e-3 + 2.2e-3 * i),
@@ -92,7 +92,7 @@ struct Rebound {
 
 // Oblique impact with spin on (a) the floor, (b) a sphere of radius 1e4 r and enormous mass.
 Rebound oblique(bool on_floor) {
-  const double r = 1.5e-3, dt = 0.05 * rayleigh_time(r, glass());
+  const double r = 1.5e-3, dt = 0.05 * rayleigh_time(glass(), r);
   const auto law = params(0.3, 0.8);
   WallSet walls = on_floor ? floor_only() : no_walls();
   Stepper<HertzHistory> s(walls, law, law, settings(dt), 2);

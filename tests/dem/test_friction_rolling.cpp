@@ -30,7 +30,7 @@ Stepper<HertzHistory> sphere_on_floor(double mu, const Vec3& gravity, double dt)
 
 TEST_CASE("A sphere sliding on the floor starts rolling at 2 v0 / (7 mu g) with 5/7 v0", "[physics]") {
   const double mu = 0.3, g = 9.81, v0 = 0.5;
-  const double dt = 0.1 * rayleigh_time(kR, glass());
+  const double dt = 0.1 * rayleigh_time(glass(), kR);
   auto s = sphere_on_floor(mu, Vec3(0, 0, -g), dt);
   // Set-up force evaluation at rest, then launch: a contact that is born sliding would get one
   // uncapped damping impulse from the set-up evaluation (xi = 0 counts as sticking).
@@ -65,7 +65,7 @@ TEST_CASE("A sphere sliding on the floor starts rolling at 2 v0 / (7 mu g) with 
 
 TEST_CASE("On an incline a sphere rolls without slip iff tan(theta) <= 3.5 mu", "[physics]") {
   const double mu = 0.2, g = 9.81;
-  const double dt = 0.1 * rayleigh_time(kR, glass());
+  const double dt = 0.1 * rayleigh_time(glass(), kR);
   for (double factor : {0.8, 1.25}) {
     const double theta = std::atan(3.5 * mu * factor);
     // Tilted gravity on a level floor is the incline.

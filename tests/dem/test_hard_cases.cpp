@@ -19,7 +19,7 @@ TEST_CASE("A sphere inserted touching the rim of a volume-less tube rolls off an
   walls.height = 0.03;
   walls.walls = {Floor{}, OuterWall{walls.radius}, Tube{a, a, top}};
   const auto law = params(0.3, 0.7);
-  Stepper<HertzHistory> s(walls, law, law, settings(0.1 * rayleigh_time(r, glass()), Vec3(0, 0, -9.81)), 1);
+  Stepper<HertzHistory> s(walls, law, law, settings(0.1 * rayleigh_time(glass(), r), Vec3(0, 0, -9.81)), 1);
   // Touching the rim circle (distance exactly r), slightly outside the rim's vertical.
   const double rho = a + 0.05 * r, z = top + std::sqrt(r * r - 0.05 * r * 0.05 * r);
   s.add(Vec3(rho, 0, z), Vec3::Zero(), r, 2500);
@@ -39,7 +39,7 @@ TEST_CASE("A sphere inserted touching the rim of a volume-less tube rolls off an
 
 TEST_CASE("High-speed impacts on the floor do not tunnel at the default time step", "[physics]") {
   const double r = 1.6e-3, e = 0.9;
-  const double dt = 0.15 * rayleigh_time(r, glass());
+  const double dt = 0.15 * rayleigh_time(glass(), r);
   // 20 m/s already compresses this soft glass (Y = 1e8 Pa) by a third of its radius; 50 m/s goes
   // beyond the overlap cap, where the force saturates: still no tunnelling, but no Hertz rebound.
   for (double v : {5.0, 20.0, 50.0}) {
@@ -69,7 +69,7 @@ TEST_CASE("A tall column of spheres rests on the floor with Hertz static compres
   walls.height = 1.0;
   walls.walls = {Floor{}, OuterWall{walls.radius}};
   Stepper<HertzHistory> s(walls, params(0.5, 0.5), params(0.0, 0.5),
-                          settings(0.1 * rayleigh_time(r, glass()), Vec3(0, 0, -g)), n);
+                          settings(0.1 * rayleigh_time(glass(), r), Vec3(0, 0, -g)), n);
   for (int i = 0; i < n; ++i) s.add(Vec3(0, 0, r + 2 * r * i), Vec3::Zero(), r, 2500);
   s.run(210000);  // the column's slowest compression mode needs ~0.8 s to ring down
   const auto& p = s.particles();
@@ -93,7 +93,7 @@ TEST_CASE("A huge initial overlap is capped and does not explode", "[physics]") 
   walls.radius = 5e-3;
   walls.height = 0.05;
   walls.walls = {Floor{}, OuterWall{walls.radius}};
-  StepperSettings set = settings(0.15 * rayleigh_time(r, glass()), Vec3(0, 0, -9.81));
+  StepperSettings set = settings(0.15 * rayleigh_time(glass(), r), Vec3(0, 0, -9.81));
   set.speed_limit = 5.0;
   Stepper<HertzHistory> s(walls, params(0.3, 0.9), params(0.3, 0.9), set, 4);
   s.add(Vec3(0, 0, 2e-3), Vec3::Zero(), r, 2500);

@@ -52,7 +52,7 @@ TEST_CASE("Hertz elastic impact: force-overlap curve, peak overlap and contact t
   const auto p = params(0.0, 1.0);
   const double y_star = effective_youngs_modulus(glass(), glass());
   const double r_eff = r / 2, m_eff = mass_of(r) / 2;
-  const double t_r = rayleigh_time(r, glass());
+  const double t_r = rayleigh_time(glass(), r);
   const Impact im = head_on(r, v, p, 0.01 * t_r);
 
   // F = 4/3 Y* sqrt(R*) delta^(3/2) at every step of an undamped contact.
@@ -73,7 +73,7 @@ TEST_CASE("Hertz elastic impact: force-overlap curve, peak overlap and contact t
 namespace {
 std::vector<double> restitution_at_speeds(double e, bool limit_force) {
   const double r = 1.5e-3;
-  const double dt = 0.02 * rayleigh_time(r, glass());
+  const double dt = 0.02 * rayleigh_time(glass(), r);
   auto p = params(0.0, e);
   p.normal.limit_force = limit_force;
   std::vector<double> measured;
