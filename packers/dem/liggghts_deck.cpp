@@ -6,9 +6,11 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 #include "core/scene_resolve.hpp"
 #include "core/vec.hpp"
+#include "geometry/wall_set.hpp"
 #include "packers/dem/contact_material.hpp"
 #include "packers/dem/insertion.hpp"
 
@@ -102,13 +104,21 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
   const double r_min = *std::min_element(radii.begin(), radii.end());
   const double r_max = *std::max_element(radii.begin(), radii.end());
   const double d_min = 2 * r_min;
-  const double R = scene.container.diameter / 2;
+  // The container as packbed packs it (outer face, tube faces, plate ends): the geometry layer's.
+  const WallSet walls = build_walls(scene);
+  std::vector<Tube> tubes;
+  std::vector<Plate> plates;
+  for (const Wall& w : walls.walls) {
+    if (const Tube* t = std::get_if<Tube>(&w)) tubes.push_back(*t);
+    if (const Plate* p = std::get_if<Plate>(&w)) plates.push_back(*p);
+  }
+  const double R = walls.radius;
   const double t_rayleigh = rayleigh_time(scene.particle_material, r_min);
   const double dt = prm.dt > 0 ? prm.dt : prm.rayleigh_fraction * t_rayleigh;
   const double skin = prm.skin > 0 ? prm.skin : 0.1 * d_min;
   const bool rain = prm.pouring == DemParameters::Pouring::rain;
   const dem::InsertionSlab slab = dem::insertion_slab(scene, radii);
-  const double box_top = std::max(scene.container.height, slab.z_max) + 4 * r_max;
+  const double box_top = std::max(walls.height, slab.z_max) + 4 * r_max;
   const double tile = std::max(10 * r_max, 0.01);
 
   std::ostringstream deck;
@@ -144,20 +154,20 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
   deck << "fix floor all " << wall_model << " primitive type 2 zplane 0.0" << wall_settings << "\n"
        << "fix outer all " << wall_model << " primitive type 2 zcylinder " << num(R) << " 0.0 0.0" << wall_settings << "\n";
   std::vector<std::string> meshes;
-  const double t_tube = scene.inserts.thickness;
-  for (std::size_t k = 0; k < scene.inserts.radii.size(); ++k) {
-    const double a = scene.inserts.radii[k];
-    const double h = scene.inserts.height > 0 ? scene.inserts.height : scene.container.height;
-    if (t_tube == 0 && h >= box_top - 4 * r_max) {
+  for (std::size_t k = 0; k < tubes.size(); ++k) {
+    const Tube& tube = tubes[k];
+    const double h = tube.z_top;
+    const bool volume_less = tube.r_inner == tube.r_outer;
+    if (volume_less && h >= box_top - 4 * r_max) {
       // Two-sided primitive: one zcylinder is a volume-less tube (checked, docs/design.md "LIGGGHTS deck").
-      deck << "fix tube" << k + 1 << " all " << wall_model << " primitive type 2 zcylinder " << num(a) << " 0.0 0.0" << wall_settings << "\n";
+      deck << "fix tube" << k + 1 << " all " << wall_model << " primitive type 2 zcylinder " << num(tube.r_outer) << " 0.0 0.0" << wall_settings << "\n";
       continue;
     }
     StlWriter stl;
-    if (t_tube == 0) {
-      cylinder_surface(stl, a, h, segments_for(a, d_min));
+    if (volume_less) {
+      cylinder_surface(stl, tube.r_outer, h, segments_for(tube.r_outer, d_min));
     } else {
-      const double ri = a - t_tube / 2, ro = a + t_tube / 2;
+      const double ri = tube.r_inner, ro = tube.r_outer;
       const int n = segments_for(ro, d_min);
       cylinder_surface(stl, ri, h, n);
       cylinder_surface(stl, ro, h, n);
@@ -171,12 +181,12 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
     stl.write(dir + "/" + name + ".stl", name);
     meshes.push_back(name);
   }
-  const double plate_start = std::max(scene.plates.inner_radius, kPlateAxisGap);
-  for (std::size_t k = 0; k < scene.plates.angles.size(); ++k) {
-    const double phi = scene.plates.angles[k];
-    const double h = scene.plates.height > 0 ? scene.plates.height : scene.container.height;
+  for (std::size_t k = 0; k < plates.size(); ++k) {
+    const Plate& plate = plates[k];
+    const double phi = plate.angle, h = plate.z_top;
+    const double plate_start = std::max(plate.r_inner, kPlateAxisGap);
     const Vec3 eu(std::cos(phi), std::sin(phi), 0), ev(-std::sin(phi), std::cos(phi), 0), ez(0, 0, 1);
-    const double half = scene.plates.thickness / 2, length = R - plate_start;
+    const double half = plate.half_thickness, length = plate.r_outer - plate_start;
     StlWriter stl;
     if (half == 0) {
       stl.rectangle(plate_start * eu, eu, length, ez, h, tile);
@@ -197,7 +207,7 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
     for (const std::string& m : meshes) deck << " " << m;
     deck << wall_settings << "\n";
   }
-  if (scene.plates.count > 0 && scene.plates.inner_radius < kPlateAxisGap)
+  if (!plates.empty() && plates.front().r_inner < kPlateAxisGap)
     deck << "# plates start " << num(kPlateAxisGap) << " m off the axis (LIGGGHTS aborts on meshes meeting on the axis)\n";
 
   // Particle templates: LIGGGHTS' discrete distribution takes mass fractions.
@@ -226,14 +236,12 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
   // did not keep spheres clear of `side out` cylinders or plane half-spaces).
   const double z_lo = slab.z_min + r_max, z_hi = slab.z_max - r_max;
   std::vector<double> faces;  // tube faces that reach into the slab, inside out
-  const double tube_h = scene.inserts.height > 0 ? scene.inserts.height : scene.container.height;
-  if (tube_h > slab.z_min)
-    for (double a : scene.inserts.radii) {
-      faces.push_back(a - t_tube / 2);
-      faces.push_back(a + t_tube / 2);
+  for (const Tube& tube : tubes)
+    if (tube.z_top > slab.z_min) {
+      faces.push_back(tube.r_inner);
+      faces.push_back(tube.r_outer);
     }
-  const double plate_h = scene.plates.height > 0 ? scene.plates.height : scene.container.height;
-  const bool plates_reach = scene.plates.count > 0 && plate_h > slab.z_min;
+  const bool plates_reach = !plates.empty() && plates.front().z_top > slab.z_min;
   std::vector<std::string> cells;
   int region_id = 0;
   auto new_region = [&](const std::string& body) {
@@ -250,8 +258,8 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
     parts.push_back(new_region("cylinder z 0 0 " + num(outer) + " " + num(z_lo) + " " + num(z_hi) + " side in"));
     if (inner > 0)
       parts.push_back(new_region("cylinder z 0 0 " + num(inner) + " " + num(z_lo) + " " + num(z_hi) + " side out"));
-    const int m = plates_reach ? static_cast<int>(scene.plates.angles.size()) : 0;
-    const double off = scene.plates.thickness / 2 + r_max;
+    const int m = plates_reach ? static_cast<int>(plates.size()) : 0;
+    const double off = plates_reach ? plates.front().half_thickness + r_max : 0.0;
     auto plane = [&](const Vec3& p, const Vec3& n) {
       return new_region("plane " + num(p.x()) + " " + num(p.y()) + " 0 " + num(n.x()) + " " + num(n.y()) + " 0");
     };
@@ -264,7 +272,7 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
     if (m == 0) {
       cells.push_back(intersect(parts));
     } else if (m == 1) {
-      const double phi = scene.plates.angles[0];
+      const double phi = plates[0].angle;
       const Vec3 ev(-std::sin(phi), std::cos(phi), 0);
       for (double side : {1.0, -1.0}) {
         auto list = parts;
@@ -273,7 +281,7 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
       }
     } else {
       for (int k = 0; k < m; ++k) {
-        const double p0 = scene.plates.angles[k], p1 = scene.plates.angles[(k + 1) % m];
+        const double p0 = plates[k].angle, p1 = plates[(k + 1) % m].angle;
         const Vec3 ev0(-std::sin(p0), std::cos(p0), 0), ev1(-std::sin(p1), std::cos(p1), 0);
         auto list = parts;
         list.push_back(plane(off * ev0, ev0));

@@ -8,7 +8,8 @@
 //                       by the largest radius, pouring (insert/pack cloud or insert/rate/region rain),
 //                       a settling loop on kinetic energy, and `packing.dump` (id type x y z radius).
 //   *.stl               one ASCII STL per meshed wall.
-// The same slab, time step, skin and contact-law choices as dem_pack (limitForce on).
+// The same container (geometry's build_walls: outer face, tube faces, plate ends), slab, time step,
+// skin and contact-law choices as dem_pack (limitForce on).
 #include <string>
 #include <vector>
 

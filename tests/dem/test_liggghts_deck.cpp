@@ -2,13 +2,20 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <variant>
+#include <vector>
 
+#include "core/presets.hpp"
+#include "core/scene_resolve.hpp"
+#include "core/size_distribution.hpp"
+#include "geometry/wall_set.hpp"
 #include "packers/dem/liggghts_deck.hpp"
 
 using namespace packbed;
@@ -48,6 +55,52 @@ std::string fresh_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("packbed_deck_" + name);
   std::filesystem::remove_all(dir);
   return dir.string();
+}
+
+// The words of the deck line that starts with `fix <name> `, or none.
+std::vector<std::string> fix_line(const std::string& deck, const std::string& name) {
+  std::istringstream lines(deck);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::vector<std::string> w{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+    if (w.size() > 2 && w[0] == "fix" && w[1] == name) return w;
+  }
+  return {};
+}
+
+// The radius of the deck's primitive zcylinder `fix <name> ... zcylinder R 0.0 0.0`.
+double primitive_radius(const std::string& deck, const std::string& name) {
+  const std::vector<std::string> w = fix_line(deck, name);
+  const auto at = std::find(w.begin(), w.end(), "zcylinder");
+  REQUIRE(at != w.end());
+  REQUIRE(at + 1 != w.end());
+  return std::stod(*(at + 1));
+}
+
+// Extent of an STL mesh in a frame turned by `angle` about the z axis: u along, v across, rho the
+// distance from the axis, z.
+struct MeshExtent {
+  double rho_min = INFINITY, rho_max = 0, u_min = INFINITY, u_max = -INFINITY, v_max = 0, z_max = -INFINITY;
+};
+MeshExtent mesh_extent(const std::string& path, double angle = 0.0) {
+  std::istringstream in(slurp(path));
+  MeshExtent e;
+  int vertices = 0;
+  for (std::string word; in >> word;) {
+    if (word != "vertex") continue;
+    double x, y, z;
+    in >> x >> y >> z;
+    ++vertices;
+    const double u = x * std::cos(angle) + y * std::sin(angle), v = -x * std::sin(angle) + y * std::cos(angle);
+    e.rho_min = std::min(e.rho_min, std::hypot(x, y));
+    e.rho_max = std::max(e.rho_max, std::hypot(x, y));
+    e.u_min = std::min(e.u_min, u);
+    e.u_max = std::max(e.u_max, u);
+    e.v_max = std::max(e.v_max, std::abs(v));
+    e.z_max = std::max(e.z_max, z);
+  }
+  REQUIRE(vertices > 0);
+  return e;
 }
 
 }  // namespace
@@ -126,4 +179,48 @@ TEST_CASE("LIGGGHTS runs the exported deck of a tiny scene", "[slow]") {
   const std::string dump = slurp(dir + "/packing.dump");
   CHECK(dump.find("ITEM: NUMBER OF ATOMS\n200\n") != std::string::npos);
   CHECK(slurp(dir + "/log.txt").find("ERROR") == std::string::npos);
+}
+
+TEST_CASE("LIGGGHTS deck models the container packbed packs, for every preset", "[unit]") {
+  // The outer wall at the geometry layer's outer face (D/2 - t/2 with thick inserts: presets d and
+  // e), tubes at their faces, plates from their inner end (0.5 mm off the axis at least) to the outer
+  // face, every wall as high as the wall set says.
+  const double kPlateAxisGap = 0.5e-3, rel = 1e-8;  // the deck prints ten significant digits
+  for (const std::string name : {"a", "b", "c", "d", "e", "f", "g"}) {
+    INFO("preset " << name);
+    const Scene scene = resolve(preset_scene(name));
+    const WallSet walls = build_walls(scene);
+    const std::string dir = fresh_dir("preset_" + name);
+    write_liggghts_deck(scene, draw_radii(scene), dir);
+    const std::string deck = slurp(dir + "/in.packbed");
+    CHECK(primitive_radius(deck, "outer") == Approx(walls.radius).epsilon(rel));
+    int tube = 0, plate = 0;
+    for (const Wall& w : walls.walls) {
+      if (const Tube* t = std::get_if<Tube>(&w)) {
+        const std::string id = "tube" + std::to_string(++tube);
+        INFO(id);
+        if (std::filesystem::exists(dir + "/" + id + ".stl")) {
+          const MeshExtent e = mesh_extent(dir + "/" + id + ".stl");
+          CHECK(e.rho_min == Approx(t->r_inner).epsilon(rel));
+          CHECK(e.rho_max == Approx(t->r_outer).epsilon(rel));
+          CHECK(e.z_max == Approx(t->z_top).epsilon(rel));
+        } else {
+          REQUIRE(t->r_inner == t->r_outer);  // only a volume-less tube is a primitive
+          CHECK(primitive_radius(deck, id) == Approx(t->r_outer).epsilon(rel));
+        }
+      }
+      if (const Plate* p = std::get_if<Plate>(&w)) {
+        const std::string id = "plate" + std::to_string(++plate);
+        INFO(id);
+        const MeshExtent e = mesh_extent(dir + "/" + id + ".stl", p->angle);
+        CHECK(e.u_min == Approx(std::max(p->r_inner, kPlateAxisGap)).epsilon(rel));
+        CHECK(e.u_max == Approx(p->r_outer).epsilon(rel));
+        CHECK(e.v_max == Approx(p->half_thickness).margin(1e-9));
+        CHECK(e.z_max == Approx(p->z_top).epsilon(rel));
+      }
+    }
+    CHECK(tube == scene.inserts.count);
+    CHECK(plate == scene.plates.count);
+    CHECK(fix_line(deck, "tube" + std::to_string(tube + 1)).empty());
+  }
 }
