@@ -40,6 +40,7 @@ nlohmann::json dem_json(const DemStats& s) {
           {"settled", s.settled},
           {"inserted", s.inserted},
           {"requested", s.requested},
+          {"threads_used", s.threads_used},
           {"final_kinetic_energy_j", s.final_kinetic_energy},
           {"warnings", s.warnings}};
 }

@@ -131,6 +131,7 @@ void finish(Stepper<HertzHistory>& stepper, std::chrono::steady_clock::time_poin
   st.max_overlap_rel = stepper.max_overlap_rel();
   st.final_max_overlap_rel = stepper.current_max_overlap_rel();
   st.final_kinetic_energy = stepper.kinetic_energy();
+  st.threads_used = stepper.largest_team();
   st.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_clock_start).count();
   st.per_particle_step_s = stepper.particle_steps() > 0 ? st.pack_s / stepper.particle_steps() : 0.0;
 }

@@ -23,6 +23,9 @@ struct DemStats {
   std::vector<std::string> warnings;  // also every assumption the packer made (insertion region, ...)
   double final_max_overlap_rel = 0;  // largest overlap / smaller diameter in the final packing
   double insertion_z_min = 0, insertion_z_max = 0;  // the slab actually used [m]
+  // The most threads the stepper ran on: the requested count, fewer on fewer processors or below
+  // 600 spheres per thread (packers/dem/stepper.hpp). Results do not depend on it.
+  int threads_used = 0;
 };
 
 struct DemResult {

@@ -162,6 +162,7 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
     // the tallies and constants would then live in memory.
     const int blocks = static_cast<int>(block_start_.size()) - 1;
     const int first_block = omp_get_thread_num(), team = omp_get_num_threads();
+    if (first_block == 0) largest_team_ = std::max(largest_team_, team);  // the team OpenMP gave
     // Own row and walls: the force on i from every contact i takes part in as the lower slot.
     for (int b = first_block; b < blocks; b += team)
     for (int i = block_start_[b]; i < block_start_[b + 1]; ++i) {

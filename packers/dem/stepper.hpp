@@ -74,6 +74,8 @@ class Stepper {
   // Threads the next step runs on: settings.threads, fewer for few spheres or processors; not
   // omp_get_max_threads() (OMP_NUM_THREADS, omp_set_num_threads), which the stepper ignores.
   int threads_used() const { return team_size(); }
+  // The most threads a force evaluation has run on since construction, as OpenMP formed the team.
+  int largest_team() const { return largest_team_; }
   const WallSet& walls() const { return walls_; }
   void set_gravity(const Vec3& g) { settings_.gravity = g; }
 
@@ -144,6 +146,7 @@ class Stepper {
     return std::max(1, std::min({threads_, by_count, processors_}));
   }
   int processors_ = 1;
+  int largest_team_ = 0;
   bool needs_rebuild_ = true;
   bool forces_valid_ = false;
   double max_displacement2_ = 0.0;

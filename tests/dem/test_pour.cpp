@@ -1,6 +1,8 @@
 // dem_pack end to end on small scenes: containment, overlaps, determinism, narrow gaps, reporting.
 #include <catch2/catch.hpp>
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "core/input_error.hpp"
@@ -75,20 +77,30 @@ TEST_CASE("Rain pour into a scene with a tube and a plate stays inside, with sma
 }
 
 TEST_CASE("Same seed gives identical packings for one and two threads (dem_pack)", "[regression]") {
-  const Scene scene = small_scene(DemParameters::Pouring::cloud, 80);
-  Scene short_scene = scene;
-  short_scene.dem.max_time = 0.08;
-  const std::vector<double> radii(80, 1e-3);
-  const DemResult a = dem_pack(short_scene, radii, 2), b = dem_pack(short_scene, radii, 2);
-  REQUIRE(a.packing.size() == 80);
-  CHECK((a.packing.centres - b.packing.centres).cwiseAbs().maxCoeff() == 0.0);
-  const DemResult c = dem_pack(short_scene, radii, 1), d = dem_pack(short_scene, radii, 1);
-  CHECK((c.packing.centres - d.packing.centres).cwiseAbs().maxCoeff() == 0.0);
+  // 700 spheres: above the stepper's 600 per thread, so a second thread really runs (with fewer the
+  // team shrinks to one and the comparison would prove nothing). A cloud thrown down at 0.5 m/s onto
+  // the floor, the tube and the plate: 8 ms of impacts and contacts across both threads' blocks.
+  Scene scene = small_scene(DemParameters::Pouring::cloud, 700);
+  scene.container.diameter = 0.040;
+  scene.dem.initial_velocity = 0.5;
+  scene.dem.max_time = 0.008;
+  const std::vector<double> radii(700, 1e-3);
+  const DemResult a = dem_pack(scene, radii, 2);
+  REQUIRE(a.packing.size() == 700);
+  CHECK(a.stats.max_overlap_rel > 0.0);  // spheres did touch
+  const DemResult c = dem_pack(scene, radii, 1);
+  CHECK(c.stats.threads_used == 1);
+  if (omp_get_num_procs() >= 2) {
+    CHECK(a.stats.threads_used == 2);
+  } else {
+    WARN("one processor: the stepper ran both pours on one thread, so this compares one thread with itself");
+    CHECK(a.stats.threads_used == 1);
+  }
   // Forces are summed in list order for any team (packers/dem/stepper.hpp): one thread gives the
   // same bed as two, bit for bit.
   CHECK((a.packing.centres - c.packing.centres).cwiseAbs().maxCoeff() == 0.0);
-  short_scene.seed = 43;
-  const DemResult e = dem_pack(short_scene, radii, 1);
+  scene.seed = 43;
+  const DemResult e = dem_pack(scene, radii, 1);
   CHECK((e.packing.centres - c.packing.centres).cwiseAbs().maxCoeff() > 1e-4);
 }
 
@@ -119,7 +131,7 @@ TEST_CASE("Cloud insertion that cannot place the whole pool says so", "[unit]") 
   Scene scene = small_scene(DemParameters::Pouring::cloud, 400);
   scene.dem.insertion_z_min = 0.02;
   scene.dem.insertion_z_max = 0.025;  // room for a few dozen spheres only
-  scene.dem.max_time = 0.01;
+  scene.dem.max_time = 0.008;
   const std::vector<double> radii(400, 1e-3);
   const DemResult r = dem_pack(scene, radii, 1);
   CHECK(r.stats.inserted < r.stats.requested);
