@@ -1,5 +1,6 @@
 #pragma once
-// The paper's systems a–g as scenes (docs/design.md, "Scene model"), plus "default" (system b, 3 inserts).
+// The paper's systems a–g as scenes (docs/design.md, "Scene model"), plus "default" (system b,
+// 3 inserts).
 // A preset is unresolved but complete: pass it through resolve() before use.
 #include <optional>
 #include <string>

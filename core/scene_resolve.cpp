@@ -11,7 +11,8 @@ namespace packbed {
 namespace {
 
 // The outer wall's inner face: with thick inserts at D/2 - t/2, so the gap next to it is D/(2n+1) - t
-// like every other (docs/design.md, "Container and walls"; geometry's outer_face_radius uses the same rule).
+// like every other (docs/design.md, "Container and walls"; geometry's outer_face_radius uses the
+// same rule).
 double outer_face(const Scene& s) {
   return s.container.diameter / 2 - (s.inserts.count > 0 ? s.inserts.thickness / 2 : 0.0);
 }

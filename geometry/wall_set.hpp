@@ -17,9 +17,10 @@ struct WallSet {
 
 WallSet build_walls(const Scene& scene);
 
-// Radius of the outer wall's inside face (docs/design.md, "Container and walls"): with thick inserts (n > 0, thickness t) the outer
-// wall is as thick as the tubes and centred on D/2, so its face is at D/2 - t/2 and every gap, the
-// outermost included, is D/(2n+1) - t. Without inserts (or with volume-less ones) it is D/2.
+// Radius of the outer wall's inside face (docs/design.md, "Container and walls"): with thick inserts
+// (n > 0, thickness t) the outer wall is as thick as the tubes and centred on D/2, so its face is at
+// D/2 - t/2 and every gap, the outermost included, is D/(2n+1) - t. Without inserts (or with
+// volume-less ones) it is D/2.
 double outer_face_radius(const Scene& scene);
 
 // A sphere of radius r at x is admissible when it lies inside the container (above the floor, inside

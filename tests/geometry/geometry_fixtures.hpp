@@ -10,8 +10,8 @@
 
 namespace packbed::test {
 
-// A resolved scene: n equidistant tubes (docs/design.md, "Scene model": D' = D/(2n+1), tube k at (2k-1)D'/2) of
-// thickness t_tube, m plates at 2*pi*k/m of thickness t_plate from `inner_radius`.
+// A resolved scene: n equidistant tubes (docs/design.md, "Scene model": D' = D/(2n+1), tube k at
+// (2k-1)D'/2) of thickness t_tube, m plates at 2*pi*k/m of thickness t_plate from `inner_radius`.
 inline Scene resolved_scene(double D, int n, double t_tube, int m, double t_plate, double inner_radius = 0.0,
                             double H = 0.15) {
   Scene s;
