@@ -295,6 +295,22 @@ Plan plan_roll_along_wall(const Contact& a, const Contact& b, const Vec3& c, con
   return kMove;
 }
 
+// The rest test: gravity inside the cone of the contact normals (the projection vanishes), carried
+// by a flat support or by three contacts. With one or two other supports the equilibrium is
+// degenerate (exactly on top of a sphere, exactly above the line of two): the sphere is moved on in
+// a drawn direction, unless its other contacts block every way.
+struct RestTest {
+  bool rests = false, on_flat = false, degenerate = false;
+};
+RestTest rest_test(const ConeProjection& proj, const std::vector<Contact>& contacts) {
+  RestTest t;
+  if (!proj.at_rest()) return t;
+  for (int a : proj.active) t.on_flat = t.on_flat || contacts[a].shape == Shape::flat;
+  t.rests = t.on_flat || proj.active.size() >= 3;
+  t.degenerate = !t.rests;
+  return t;
+}
+
 // Of three or more active supports (dependent normals), the pair whose normals are least parallel.
 void least_parallel_pair(const ConeProjection& proj, const std::vector<Vec3>& normals, int& ia, int& ib) {
   ia = proj.active[0];
@@ -729,21 +745,13 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
       for (int pass = 0; pass < 3; ++pass)
         for (int a : proj.active) snap(local_[contacts[a].obstacle], c, r);
     }
-    // Rest test: gravity inside the cone of the contact normals, carried by a flat support or by
-    // three contacts. With one or two other supports the equilibrium is degenerate (exactly on top
-    // of a sphere, exactly above the line of two) and is left in a drawn direction ("forced").
-    const int active = static_cast<int>(proj.active.size());
-    bool forced = false;
-    if (proj.at_rest()) {
-      bool flat = false;
-      for (int a : proj.active) flat = flat || contacts[a].shape == Shape::flat;
-      if (flat || active >= 3) return rest(active, flat);
-      forced = true;
-    }
+    const RestTest at_rest = rest_test(proj, contacts);
+    if (at_rest.rests) return rest(static_cast<int>(proj.active.size()), at_rest.on_flat);
     if (out.events >= params_.max_events_per_sphere) break;  // no rest within the bound
 
     MotionStage st;
     st.c0 = c;
+    const bool forced = at_rest.degenerate;  // left in a drawn direction
     const Plan plan = plan_stage(proj, contacts, normals_, c, forced, rng, st);
     if (plan.rests) return rest(plan.supports, false);
     ++out.events;
@@ -753,7 +761,7 @@ Placement Deposition::settle(const Vec3& start, double r, Rng& rng) {
     }
     const Event e = next_event(st, c, r);
     if (trace_on())
-      trace_event(out.events, st, active, forced, e, contacts, c, proj.direction, local_.size(),
+      trace_event(out.events, st, static_cast<int>(proj.active.size()), forced, e, contacts, c, proj.direction, local_.size(),
                   e.obstacle >= 0 && local_[e.obstacle].is_wall);
     c = st.at(e.s);
     if (e.kind == Event::Kind::contact) snap(local_[e.obstacle], c, r);
