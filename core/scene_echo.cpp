@@ -109,7 +109,7 @@ std::string to_toml(const Scene& s) {
 
   o << "\n[drop]\ntolerance = " << format_double(s.drop.tolerance)
     << "\nmax_events_per_sphere = " << s.drop.max_events_per_sphere << "\nmax_redrops = " << s.drop.max_redrops
-    << "\nrelease_height = " << format_double(s.drop.release_height) << "  # 0 = largest diameter\n";
+    << "\n";
 
   const RigidParameters& r = s.rigid;
   o << "\n[rigid]  # pours as [dem] says; 0 = chosen by the packer\ndt = " << format_double(r.dt)
@@ -161,7 +161,7 @@ nlohmann::json to_json(const Scene& s) {
         {"gravity", d.gravity}}},
       {"drop",
        {{"tolerance", s.drop.tolerance}, {"max_events_per_sphere", s.drop.max_events_per_sphere},
-        {"max_redrops", s.drop.max_redrops}, {"release_height", s.drop.release_height}}},
+        {"max_redrops", s.drop.max_redrops}}},
       {"rigid",
        {{"dt", s.rigid.dt}, {"step_fraction", s.rigid.step_fraction}, {"max_sweeps", s.rigid.max_sweeps},
         {"sweep_tolerance", s.rigid.sweep_tolerance}, {"sleeping", s.rigid.sleeping},

@@ -11,7 +11,8 @@ namespace packbed {
 namespace {
 
 // The outer wall's inner face: with thick inserts at D/2 - t/2, so the gap next to it is D/(2n+1) - t
-// like every other (DESIGN.md; geometry's outer_face_radius uses the same rule).
+// like every other (docs/design.md, "Container and walls"; geometry's outer_face_radius uses the
+// same rule).
 double outer_face(const Scene& s) {
   return s.container.diameter / 2 - (s.inserts.count > 0 ? s.inserts.thickness / 2 : 0.0);
 }
@@ -287,8 +288,9 @@ Scene resolve(Scene s) {
   require_positive("drop.tolerance", drop.tolerance, "");
   if (drop.max_events_per_sphere < 1) throw InputError("drop.max_events_per_sphere", "must be at least 1");
   if (drop.max_redrops < 0) throw InputError("drop.max_redrops", "must not be negative");
-  require_non_negative("drop.release_height", drop.release_height);
-  if (drop.release_height == 0) drop.release_height = max_diameter(s.sizes);
+  if (drop.release_height_given)
+    s.warnings.push_back("drop.release_height has no effect: a drop sphere starts just above whatever it can meet "
+                         "(without inertia the starting height does not change the packing)");
 
   const RigidParameters& rigid = s.rigid;
   require_non_negative("rigid.dt", rigid.dt, " s");
