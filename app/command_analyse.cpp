@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "app/pack_run.hpp"
+#include "app/progress_bar.hpp"
 #include "core/input_error.hpp"
 #include "core/packing_io.hpp"
 
@@ -15,6 +16,7 @@ void add_analyse_command(CLI::App& app) {
   struct Options {
     SceneOptions scene;
     std::string file, out;
+    bool strict = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("analyse", "porosity and structure of a packing read from a file");
@@ -22,6 +24,9 @@ void add_analyse_command(CLI::App& app) {
       ->required();
   add_scene_options(*cmd, options->scene);
   cmd->add_option("--out", options->out, "write report.json, profile.csv, rdf.csv and plots here");
+  cmd->add_flag("--strict", options->strict,
+                "fail (exit 2, nothing written) when the packing has faults: spheres outside the container, "
+                "deep in a wall or deep in each other");
   cmd->callback([options] {
     PackRun run;
     run.scene = load_scene(options->scene);
@@ -29,8 +34,16 @@ void add_analyse_command(CLI::App& app) {
     run.packing = read_packing(options->file);
     if (run.packing.size() == 0) throw InputError(options->file, "no particles in the file");
     const auto start = std::chrono::steady_clock::now();
-    run.analysis = analyse(run.packing, run.scene);
+    AnalysisOptions stages;
+    stages.progress = make_progress_bar("analyse", 1);
+    run.analysis = analyse(run.packing, run.scene, stages);
     run.analyse_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (options->strict && run.analysis.faults.any()) {
+      std::string reasons;
+      for (const std::string& m : run.analysis.faults.messages(run.analysis.spheres)) reasons += (reasons.empty() ? "" : "; ") + m;
+      throw InputError(options->file, "--strict: " + reasons);
+    }
+    print_analysis_warnings(run.analysis);
     run.method_report = {{"file", options->file}};
     print_summary(std::cout, run);
     if (!options->out.empty()) {

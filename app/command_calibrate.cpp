@@ -71,7 +71,7 @@ void run_calibrate(const CalibrateOptions& o) {
     scene.particle_particle.friction = friction;
     char label[64];
     std::snprintf(label, sizeof label, "dem mu=%.4g", friction);
-    const PackRun run = pack_and_analyse(scene, "dem", o.threads, make_progress_bar(label));
+    const PackRun run = pack_and_analyse(scene, "dem", o.threads, make_progress_bar(label), table_analysis());
     stds.push_back(run.analysis.bulk_std);
     times.push_back(run.pack_s);
     return run.analysis.bulk_mean;

@@ -146,6 +146,7 @@ void add_compare_command(CLI::App& app) {
       }
       std::cerr << "packbed: compare: packing with " << method << "\n";
       runs.push_back(pack_and_analyse(scene, method, options->threads, make_progress_bar(method)));
+      print_analysis_warnings(runs.back().analysis);
       entries.push_back(compare_entry(runs.back()));
     }
     const CompareTable table = make_compare_table(entries);

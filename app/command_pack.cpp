@@ -15,6 +15,7 @@ int run_pack(const SceneOptions& options, const std::string& method, int threads
   const Scene scene = load_scene(options);
   print_scene_notes(scene, method);
   const PackRun run = pack_and_analyse(scene, method, threads, make_progress_bar(method));
+  print_analysis_warnings(run.analysis);
   print_summary(std::cout, run);
   if (!out.empty()) write_run(out, run);
   return 0;

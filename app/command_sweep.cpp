@@ -207,7 +207,7 @@ void run_sweep(const SweepOptions& o) {
       Job& job = jobs[pending[n]];
       SweepRecord r;
       try {
-        const PackRun run = pack_and_analyse(*job.scene, job.spec.method, 1, nullptr);
+        const PackRun run = pack_and_analyse(*job.scene, job.spec.method, 1, nullptr, table_analysis());
         r = sweep_record(run, job.key, preset);
       } catch (const InputError& e) {
         r = failed_record(job, preset, e.what());

@@ -84,7 +84,7 @@ const std::vector<std::string>& compare_methods() {
 }
 
 PackRun pack_and_analyse(const Scene& scene, const std::string& method, int threads,
-                         const Progress& progress) {
+                         const Progress& progress, const AnalysisOptions& analysis) {
   PackRun run;
   run.scene = scene;
   run.method = method;
@@ -109,7 +109,7 @@ PackRun pack_and_analyse(const Scene& scene, const std::string& method, int thre
   }
   run.pack_s = seconds_since(start);
   const auto analyse_start = std::chrono::steady_clock::now();
-  run.analysis = analyse(run.packing, scene);
+  run.analysis = analyse(run.packing, scene, analysis);
   run.analyse_s = seconds_since(analyse_start);
   return run;
 }
@@ -120,6 +120,10 @@ std::vector<std::string> notes_for_method(const std::vector<std::string>& notes,
   for (const std::string& note : notes)
     if (note.rfind("dem", 0) != 0) kept.push_back(note);
   return kept;
+}
+
+void print_analysis_warnings(const AnalysisReport& analysis) {
+  for (const std::string& w : analysis.warnings) std::cerr << "packbed: warning: " << w << "\n";
 }
 
 void print_scene_notes(const Scene& scene, const std::string& method) {
@@ -140,7 +144,9 @@ nlohmann::json report_json(const PackRun& run) {
   if (!run.method_report.is_null()) report[run.method] = run.method_report;
   report["scene"] = to_json(run.scene);
   report["assumptions"] = notes_for_method(run.scene.assumptions, run.method);
-  report["warnings"] = notes_for_method(run.scene.warnings, run.method);
+  std::vector<std::string> warnings = notes_for_method(run.scene.warnings, run.method);
+  warnings.insert(warnings.end(), run.analysis.warnings.begin(), run.analysis.warnings.end());
+  report["warnings"] = warnings;
   return report;
 }
 

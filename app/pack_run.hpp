@@ -32,12 +32,16 @@ const std::vector<std::string>& packing_methods();
 // What `compare --methods` accepts: the packers and "liggghts" (the exported deck, when installed).
 const std::vector<std::string>& compare_methods();
 
+// `analysis`: the stages to run (all by default; sweep and calibrate ask only for their tables').
 PackRun pack_and_analyse(const Scene& scene, const std::string& method, int threads,
-                         const Progress& progress);
+                         const Progress& progress, const AnalysisOptions& analysis = AnalysisOptions{});
 
 // The scene's assumptions or warnings that concern `method`: resolution also settles the DEM time
 // step and insertion region, which a drop run never uses (those notes start with "dem").
 std::vector<std::string> notes_for_method(const std::vector<std::string>& notes, const std::string& method);
+
+// The analysis' warnings (packing faults, under-filled cells) on stderr, one "packbed: warning: ..." line each.
+void print_analysis_warnings(const AnalysisReport& analysis);
 
 // Prints the scene's assumptions and warnings for `method` on stderr, one "packbed: ..." line each.
 void print_scene_notes(const Scene& scene, const std::string& method);

@@ -24,6 +24,7 @@ SweepRecord sweep_record(const PackRun& run, const std::string& key, const std::
   r.preset = preset;
   r.method = run.method;
   r.warnings = run.scene.warnings;
+  r.warnings.insert(r.warnings.end(), run.analysis.warnings.begin(), run.analysis.warnings.end());
   r.inserts = run.scene.inserts.count;
   r.plates = run.scene.plates.count;
   r.particles = static_cast<std::int64_t>(run.packing.size());

@@ -93,9 +93,9 @@ void run(const char* label, Scene scene, int threads) {
   scene.analysis.window_count = 5;
   scene.analysis.window_height = 0.03;
   scene.analysis.profile_bin = outer_face_radius(scene) / 400;
-  AnalysisOptions o;
+  AnalysisOptions o;  // the full report without structure and Laguerre: porosity, cells, profile
   o.structure = false;
-  o.wall_distance_profile_points = 0;
+  o.laguerre = false;
   AnalysisReport r;
   double best = 1e9, best_cpu = 1e9;
   for (int rep = 0; rep < 3; ++rep) {
@@ -107,10 +107,9 @@ void run(const char* label, Scene scene, int threads) {
   }
   std::printf("  exact report (5 windows, %zu cells, %zu-point profile), %d threads: %.3f s wall (best of 3), %.3f s CPU  bulk %.4f +- %.4f level %.1f mm\n",
               r.cells.size(), r.profile.size(), threads, best, best_cpu, r.bulk_mean, r.bulk_std, r.level * 1e3);
-  o.wall_distance_profile_points = 1'000'000;
   auto t1 = std::chrono::steady_clock::now();
-  r = analyse(p, scene, o);
-  std::printf("  + nearest-wall profile (1e6 MC points): %.3f s\n", seconds_since(t1));
+  r = analyse(p, scene, table_analysis());
+  std::printf("  tables only (sweep, calibrate: no profile): %.3f s\n", seconds_since(t1));
   o.structure = true;
   o.laguerre = false;
   t1 = std::chrono::steady_clock::now();

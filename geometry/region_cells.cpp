@@ -168,27 +168,6 @@ bool contains(const RegionCell& cell, double x, double y) {
   return true;
 }
 
-int locate(const std::vector<RegionCell>& cells, double x, double y) {
-  const double rho = std::hypot(x, y);
-  for (std::size_t i = 0, j; i < cells.size(); i = j) {
-    j = i + 1;
-    while (j < cells.size() && cells[j].annulus == cells[i].annulus) ++j;
-    if (rho < cells[i].r_min || rho > cells[i].r_max) continue;
-    std::size_t k = i;
-    if (cells[i].split) {  // sectors of an annulus are in increasing theta_min, starting at cells[i]
-      double psi = std::fmod(std::atan2(y, x) - cells[i].theta_min, 2 * M_PI);
-      if (psi < 0) psi += 2 * M_PI;
-      const double phi = cells[i].theta_min + psi;
-      const auto first = cells.begin() + static_cast<std::ptrdiff_t>(i), last = cells.begin() + static_cast<std::ptrdiff_t>(j);
-      k = static_cast<std::size_t>(
-          std::upper_bound(first, last, phi, [](double v, const RegionCell& c) { return v < c.theta_min; }) -
-          cells.begin() - 1);
-    }
-    return contains(cells[k], x, y) ? static_cast<int>(k) : -1;
-  }
-  return -1;
-}
-
 double wall_area(const Scene& scene) {
   const double face = outer_face_radius(scene);
   double free = 0;

@@ -5,17 +5,16 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
-#include "geometry/cell_grid.hpp"
 #include "geometry/wall_set.hpp"
+#include "porosity/bed_level.hpp"
 #include "porosity/cell_index.hpp"
 #include "porosity/cell_section.hpp"
 #include "porosity/correlations.hpp"
-#include "porosity/laguerre.hpp"
 #include "porosity/monte_carlo.hpp"
+#include "porosity/overlaps.hpp"
 #include "porosity/region.hpp"
 #include "porosity/sphere_locator.hpp"
 #include "porosity/svg_plot.hpp"
-#include "porosity/wall_distance_profile.hpp"
 
 namespace packbed {
 namespace {
@@ -46,78 +45,6 @@ double sample_std(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
-// Lowest top of the free surface over columns of the given width lying inside radius R.
-double free_surface_level(const Packing& p, double R, double width, int& columns_used, double& at_x, double& at_y) {
-  const int n = std::max(1, static_cast<int>(std::floor(2 * R / width)));
-  const double start = -0.5 * n * width;  // centred grid
-  std::vector<double> top(static_cast<std::size_t>(n) * n, -INFINITY);
-  std::vector<char> usable(top.size(), 0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const double x0 = start + i * width, y0 = start + j * width;
-      const double fx = std::max(std::fabs(x0), std::fabs(x0 + width)), fy = std::max(std::fabs(y0), std::fabs(y0 + width));
-      usable[static_cast<std::size_t>(i) * n + j] = fx * fx + fy * fy <= R * R;
-    }
-  bool any_usable = std::find(usable.begin(), usable.end(), 1) != usable.end();
-  double overall = -INFINITY;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const double x = p.centres(0, static_cast<Eigen::Index>(k)), y = p.centres(1, static_cast<Eigen::Index>(k));
-    const double t = p.centres(2, static_cast<Eigen::Index>(k)) + p.radii[static_cast<Eigen::Index>(k)];
-    overall = std::max(overall, t);
-    const int i = static_cast<int>(std::floor((x - start) / width)), j = static_cast<int>(std::floor((y - start) / width));
-    if (i < 0 || j < 0 || i >= n || j >= n) continue;
-    double& c = top[static_cast<std::size_t>(i) * n + j];
-    c = std::max(c, t);
-  }
-  double level = INFINITY;
-  columns_used = 0;
-  at_x = at_y = 0.0;
-  for (std::size_t k = 0; k < top.size(); ++k)
-    if ((usable[k] || !any_usable) && std::isfinite(top[k])) {
-      if (top[k] < level) {
-        level = top[k];
-        at_x = start + (static_cast<double>(k / static_cast<std::size_t>(n)) + 0.5) * width;
-        at_y = start + (static_cast<double>(k % static_cast<std::size_t>(n)) + 0.5) * width;
-      }
-      ++columns_used;
-    }
-  if (!std::isfinite(level)) {  // container narrower than a column: the whole bed is one column
-    columns_used = 1;
-    level = overall;
-  }
-  return level;
-}
-
-struct Overlap {
-  Vec3 point;  // contact point (on the line of centres, at the radical-plane-free midpoint of the lens)
-  double volume, depth;
-};
-
-std::vector<Overlap> find_overlaps(const Packing& p, const std::vector<std::int32_t>& ids, double r_max) {
-  std::vector<Overlap> out;
-  if (ids.empty()) return out;
-  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
-  for (std::int32_t i : ids) {
-    lo = lo.cwiseMin(p.centres.col(i));
-    hi = hi.cwiseMax(p.centres.col(i));
-  }
-  CellGrid grid(lo, hi + Vec3::Constant(1e-12), 2 * r_max);
-  for (std::int32_t i : ids) grid.insert(i, p.centres.col(i));
-  for (std::int32_t i : ids) {
-    const Vec3 xi = p.centres.col(i);
-    grid.for_each_candidate(xi, 2 * r_max, [&](std::int32_t j) {
-      if (j <= i) return;
-      const Vec3 d = p.centres.col(j) - xi;
-      const double dist = d.norm(), ri = p.radii[i], rj = p.radii[j];
-      if (dist >= ri + rj) return;
-      const double depth = ri + rj - dist;
-      const Vec3 point = dist > 0 ? Vec3(xi + d * ((ri - depth / 2) / dist)) : xi;
-      out.push_back({point, porosity::overlap_volume(ri, rj, dist), depth});
-    });
-  }
-  return out;
-}
-
 // Whether the sphere's horizontal footprint can reach the cell (annulus and angular interval).
 bool may_touch(const RegionCell& cell, double c, double phi, double r) {
   if (c + r < cell.r_min || c - r > cell.r_max) return false;
@@ -130,7 +57,372 @@ bool may_touch(const RegionCell& cell, double c, double phi, double r) {
   return psi <= width + half || psi >= 2 * M_PI - half;
 }
 
+// Distance from x to the nearest wall other than the floor (the outer wall, tubes, plates).
+double side_wall_distance(const WallSet& walls, const Vec3& x) {
+  double dist = INFINITY;
+  for (const Wall& wall : walls.walls)
+    if (!std::holds_alternative<Floor>(wall)) dist = std::min(dist, std::fabs(signed_distance(wall, x)));
+  return dist;
+}
+
+// 1 - solid / free, or NaN when that is no porosity: no free volume, or a value outside [0, 1] (spheres
+// sharing space counted twice). Rounding just outside the range is clamped.
+double porosity_of(double solid, double free) {
+  if (!(free > 0)) return std::nan("");
+  const double p = 1.0 - solid / free;
+  if (p < -1e-9 || p > 1 + 1e-9) return std::nan("");
+  return std::clamp(p, 0.0, 1.0);
+}
+
+// What the stages share: the scene's cells and walls, and the spheres kept below the level.
+struct Context {
+  const Packing& packing;
+  const Scene& scene;
+  const AnalysisOptions& options;
+  double R = 0.0;  // outer wall face
+  WallSet walls;
+  porosity::CellIndex index;
+  std::vector<porosity::CrossSection> sections;
+  std::vector<std::int32_t> kept;  // spheres centred at or below the level
+  std::vector<char> included;      // cells the windows cover
+  int stages_done = 0, stages_total = 0;
+
+  Context(const Packing& p, const Scene& s, const AnalysisOptions& o)
+      : packing(p), scene(s), options(o), R(outer_face_radius(s)), walls(build_walls(s)), index(region_cells(s)) {
+    for (const RegionCell& c : index.cells()) sections.push_back(porosity::cell_section(c));
+  }
+  const std::vector<RegionCell>& cells() const { return index.cells(); }
+  void stage_done() {
+    if (options.progress) options.progress(++stages_done, stages_total);
+  }
+};
+
+// Particle sizes from the packing itself (it may come from a file).
+void measure_sizes(AnalysisReport& rep, const Packing& packing) {
+  double sum_d = 0.0, sum_r2 = 0.0, sum_r3 = 0.0;
+  rep.min_radius = INFINITY;
+  for (Eigen::Index i = 0; i < packing.radii.size(); ++i) {
+    const double r = packing.radii[i];
+    sum_d += 2 * r;
+    sum_r2 += r * r;
+    sum_r3 += r * r * r;
+    rep.min_radius = std::min(rep.min_radius, r);
+    rep.max_radius = std::max(rep.max_radius, r);
+  }
+  rep.mean_diameter = sum_d / static_cast<double>(packing.size());
+  rep.sauter_diameter = 2 * sum_r3 / sum_r2;
+}
+
+// Levelling and the bed span: the level, the spheres kept below it, the span the windows share.
+void level_and_span(AnalysisReport& rep, Context& cx, const porosity::BedLevel& bed) {
+  const AnalysisParameters& ap = cx.scene.analysis;
+  rep.column_width = bed.column_width;
+  rep.level = bed.level;
+  rep.columns = bed.columns;
+  rep.level_x = bed.level_x;
+  rep.level_y = bed.level_y;
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(cx.packing.size()); ++i)
+    if (cx.packing.centres(2, i) <= rep.level) cx.kept.push_back(i);
+  rep.spheres_below_level = static_cast<std::int64_t>(cx.kept.size());
+  rep.floor_margin = floor_margin_diameters * rep.mean_diameter;
+  rep.bed_z_min = rep.floor_margin;
+  rep.bed_z_max = rep.level - rep.max_radius;
+  const double span = rep.bed_z_max - rep.bed_z_min;
+  if (span < ap.window_height)
+    throw InputError("analysis.window_height",
+                     "the levelled bed is " + mm(std::max(0.0, span)) + " high, less than one " + mm(ap.window_height) +
+                         " window: it runs from " + mm(rep.bed_z_min) + " (3 mean diameters above the floor) to " +
+                         mm(rep.bed_z_max) + " (the level " + mm(rep.level) +
+                         ", the lowest column top, at x = " + mm(rep.level_x) + ", y = " + mm(rep.level_y) +
+                         ", minus the largest radius); use a taller bed or a smaller analysis.window_height");
+  for (std::int32_t i : cx.kept) {
+    const double z = cx.packing.centres(2, i);
+    if (z >= rep.bed_z_min && z <= rep.bed_z_max) ++rep.spheres_in_bed;
+  }
+}
+
+// Cells and windows: each cell over the bed span (under-filled ones over their own), which cells the
+// windows cover, and the windows spread over the span.
+void lay_out_cells_and_windows(AnalysisReport& rep, Context& cx, const porosity::BedLevel& bed) {
+  const AnalysisParameters& ap = cx.scene.analysis;
+  const std::vector<RegionCell>& cells = cx.cells();
+  cx.included.assign(cells.size(), 1);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const porosity::CellLevel& cl = bed.cells[k];
+    CellPorosity cp;
+    cp.cell = cells[k];
+    cp.accessible = cl.accessible;
+    cp.admits_all_sizes = cl.admits_all_sizes;
+    cp.under_filled = cl.under_filled;
+    cp.level = cl.level;
+    cp.z_min = rep.bed_z_min;
+    cp.z_max = cl.under_filled ? std::max(rep.bed_z_min, cl.top) : rep.bed_z_max;
+    cp.free_volume = cells[k].area * (cp.z_max - cp.z_min);
+    if (!cp.accessible && ap.exclude_inaccessible) cx.included[k] = 0;
+    if (cp.under_filled) {
+      cx.included[k] = 0;
+      rep.under_filled_cells.push_back(cells[k].name);
+    }
+    if (!cx.included[k]) rep.excluded_cells.push_back(cells[k].name);
+    rep.cells.push_back(cp);
+  }
+  double included_area = 0.0;
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (cx.included[k]) included_area += cells[k].area;
+  const int nw = ap.window_count;
+  const double span = rep.bed_z_max - rep.bed_z_min;
+  for (int w = 0; w < nw; ++w) {
+    PorosityWindow win;
+    win.z_min = nw == 1 ? rep.bed_z_min + 0.5 * (span - ap.window_height)
+                        : rep.bed_z_min + w * (span - ap.window_height) / (nw - 1);
+    win.z_max = win.z_min + ap.window_height;
+    win.free_volume = included_area * ap.window_height;
+    rep.windows.push_back(win);
+  }
+  if (!rep.under_filled_cells.empty()) {
+    std::string names;
+    for (const std::string& n : rep.under_filled_cells) names += (names.empty() ? "" : ", ") + n;
+    rep.warnings.push_back(std::to_string(rep.under_filled_cells.size()) +
+                           " cells admit only part of the size distribution and filled below the bed's top (" + names +
+                           "): each cell's porosity is over its own filled span (porosity.cells[].z_max), and they are "
+                           "left out of the windows");
+  }
+}
+
+// Exact solid volumes: windows use the whole disk (closed form for almost every sphere) minus what
+// lies in excluded cells; cells use their own cross-sections over their spans. Fixed chunks of
+// spheres, each summed on its own and the chunks added in order: the same bits for any thread count.
+void exact_solid_volumes(AnalysisReport& rep, const Context& cx, std::vector<double>& window_solid,
+                         std::vector<double>& cell_solid) {
+  const std::vector<RegionCell>& cells = cx.cells();
+  const porosity::CrossSection disk = porosity::annulus_section(0.0, cx.R);
+  const int nw = static_cast<int>(rep.windows.size());
+  const int nk = static_cast<int>(cx.kept.size());
+  const int chunk = 512, n_chunks = (nk + chunk - 1) / chunk;
+  const std::size_t stride = static_cast<std::size_t>(nw) + cells.size();
+  std::vector<double> partial(static_cast<std::size_t>(n_chunks) * stride, 0.0);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int ch = 0; ch < n_chunks; ++ch) {
+    double* ws = &partial[static_cast<std::size_t>(ch) * stride];
+    double* cs = ws + nw;
+    for (int a = ch * chunk; a < std::min(nk, (ch + 1) * chunk); ++a) {
+      const std::int32_t i = cx.kept[static_cast<std::size_t>(a)];
+      const Vec3 x = cx.packing.centres.col(i);
+      const double r = cx.packing.radii[i];
+      for (int w = 0; w < nw; ++w) {
+        const PorosityWindow& win = rep.windows[static_cast<std::size_t>(w)];
+        if (x.z() + r <= win.z_min || x.z() - r >= win.z_max) continue;
+        ws[w] += porosity::sphere_volume_in(Region{win.z_min, win.z_max, disk}, x, r);
+      }
+      const double c = std::hypot(x.x(), x.y()), phi = std::atan2(x.y(), x.x());
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        if (!may_touch(cells[k], c, phi, r)) continue;
+        const CellPorosity& cp = rep.cells[k];
+        if (x.z() + r > cp.z_min && x.z() - r < cp.z_max)
+          cs[k] += porosity::sphere_volume_in(Region{cp.z_min, cp.z_max, cx.sections[k]}, x, r);
+        if (cx.included[k]) continue;
+        for (int w = 0; w < nw; ++w) {
+          const PorosityWindow& win = rep.windows[static_cast<std::size_t>(w)];
+          if (x.z() + r <= win.z_min || x.z() - r >= win.z_max) continue;
+          ws[w] -= porosity::sphere_volume_in(Region{win.z_min, win.z_max, cx.sections[k]}, x, r);
+        }
+      }
+    }
+  }
+  window_solid.assign(static_cast<std::size_t>(nw), 0.0);
+  cell_solid.assign(cells.size(), 0.0);
+  for (int ch = 0; ch < n_chunks; ++ch) {
+    const double* ws = &partial[static_cast<std::size_t>(ch) * stride];
+    for (int w = 0; w < nw; ++w) window_solid[static_cast<std::size_t>(w)] += ws[w];
+    for (std::size_t k = 0; k < cells.size(); ++k) cell_solid[k] += ws[static_cast<std::size_t>(nw) + k];
+  }
+}
+
+// Overlaps: totals always; with subtract_overlaps each pair lens leaves the window and cell that hold
+// its contact point.
+void correct_overlaps(AnalysisReport& rep, const Context& cx, const std::vector<porosity::Overlap>& overlaps,
+                      std::vector<double>& window_solid, std::vector<double>& cell_solid) {
+  for (const porosity::Overlap& o : overlaps) {
+    rep.overlap_volume_total += o.volume;
+    rep.max_overlap = std::max(rep.max_overlap, o.depth);
+    if (o.point.z() >= rep.bed_z_min && o.point.z() <= rep.bed_z_max) rep.overlap_volume_bed += o.volume;
+  }
+  if (!cx.options.subtract_overlaps) return;
+  for (const porosity::Overlap& o : overlaps) {
+    const int k = cx.index.locate(o.point.x(), o.point.y());
+    for (std::size_t w = 0; w < rep.windows.size(); ++w) {
+      const PorosityWindow& win = rep.windows[w];
+      if (o.point.z() >= win.z_min && o.point.z() < win.z_max && (k < 0 || cx.included[static_cast<std::size_t>(k)]))
+        window_solid[w] -= o.volume;
+    }
+    if (k < 0) continue;
+    const CellPorosity& cp = rep.cells[static_cast<std::size_t>(k)];
+    if (o.point.z() >= cp.z_min && o.point.z() < cp.z_max) cell_solid[static_cast<std::size_t>(k)] -= o.volume;
+  }
+}
+
+// Porosities from the solid volumes; a value outside [0, 1] becomes NaN and a warning.
+void exact_porosities(AnalysisReport& rep, const std::vector<double>& window_solid, const std::vector<double>& cell_solid) {
+  std::vector<double> values;
+  std::vector<std::string> impossible;
+  for (std::size_t w = 0; w < rep.windows.size(); ++w) {
+    PorosityWindow& win = rep.windows[w];
+    win.solid_volume = window_solid[w];
+    win.exact_porosity = porosity_of(win.solid_volume, win.free_volume);
+    win.porosity = win.exact_porosity;
+    values.push_back(win.exact_porosity);
+    if (std::isnan(win.exact_porosity)) impossible.push_back("window " + std::to_string(w + 1));
+  }
+  rep.exact_bulk_mean = mean(values);
+  rep.exact_bulk_std = sample_std(values);
+  for (std::size_t k = 0; k < rep.cells.size(); ++k) {
+    CellPorosity& cp = rep.cells[k];
+    cp.solid_volume = cell_solid[k];
+    if (cp.free_volume > 0) {
+      cp.porosity = porosity_of(cp.solid_volume, cp.free_volume);
+      if (std::isnan(cp.porosity)) impossible.push_back(cp.cell.name);
+    } else {
+      cp.porosity = cp.under_filled ? std::nan("") : 1.0;  // an empty span (under-filled) has no porosity
+    }
+  }
+  if (!impossible.empty()) {
+    std::string names;
+    for (const std::string& n : impossible) names += (names.empty() ? "" : ", ") + n;
+    rep.warnings.push_back("the exact solid volume exceeds the free volume in " + names +
+                           " (spheres sharing space are counted twice): those porosities are reported as null");
+  }
+  rep.bulk_mean = rep.exact_bulk_mean;
+  rep.bulk_std = rep.exact_bulk_std;
+}
+
+// The free space of the windows (included cells), with a cheap lower bound on the distance to its
+// boundary: cells meet only at walls, except where plates start off the axis, where sectors also meet
+// on the plates' centre-lines continued to the axis.
+porosity::FreeSpace window_free_space(const Context& cx, double z_probe) {
+  porosity::FreeSpace in_free;
+  in_free.contains = [&cx](double x, double y) {
+    const int k = cx.index.locate(x, y);
+    return k >= 0 && cx.included[static_cast<std::size_t>(k)];
+  };
+  in_free.boundary_distance = [&cx, z_probe](double x, double y) {
+    double dist = side_wall_distance(cx.walls, Vec3(x, y, z_probe));
+    const double inner = cx.scene.plates.inner_radius;
+    if (inner > 0)
+      for (double a : cx.scene.plates.angles) {
+        const double u = std::clamp(x * std::cos(a) + y * std::sin(a), 0.0, inner);
+        dist = std::min(dist, std::hypot(x - u * std::cos(a), y - u * std::sin(a)));
+      }
+    return dist;
+  };
+  return in_free;
+}
+
+// Monte Carlo windows (porosity_method = mc): mc_points shared evenly by the windows.
+void monte_carlo_windows(AnalysisReport& rep, const Context& cx) {
+  const AnalysisParameters& ap = cx.scene.analysis;
+  const porosity::SphereLocator locator(cx.packing, cx.kept);
+  const porosity::FreeSpace in_free = window_free_space(cx, 0.5 * (rep.bed_z_min + rep.bed_z_max));
+  const int nw = static_cast<int>(rep.windows.size());
+  const std::int64_t per_window = std::max<std::int64_t>(1, ap.mc_points / nw);
+  std::vector<double> values;
+  double var_sum = 0.0;
+  for (int w = 0; w < nw; ++w) {
+    PorosityWindow& win = rep.windows[static_cast<std::size_t>(w)];
+    const auto res = porosity::monte_carlo_porosity(locator, in_free, cx.R, win.z_min, win.z_max, per_window,
+                                                    cx.scene.seed * 1000003ULL + static_cast<std::uint64_t>(w));
+    win.mc_porosity = res.porosity;
+    win.mc_standard_error = res.standard_error;
+    win.mc_points = res.points;
+    win.porosity = res.porosity;
+    values.push_back(res.porosity);
+    var_sum += res.standard_error * res.standard_error;
+    rep.mc_points += res.points;
+  }
+  rep.mc_bulk_mean = mean(values);
+  rep.mc_bulk_std = sample_std(values);
+  rep.mc_standard_error = std::sqrt(var_sum) / nw;
+  rep.bulk_mean = *rep.mc_bulk_mean;
+  rep.bulk_std = *rep.mc_bulk_std;
+}
+
+// Radial profiles over the bed span.
+void profiles(AnalysisReport& rep, const Context& cx) {
+  const AnalysisOptions& o = cx.options;
+  rep.profile_bin = cx.scene.analysis.profile_bin > 0 ? cx.scene.analysis.profile_bin : rep.mean_diameter / 40;
+  if (o.profile)
+    rep.profile = porosity::surface_profile(cx.packing, cx.kept, cx.scene, rep.bed_z_min, rep.bed_z_max, rep.profile_bin);
+  if (o.shell_profile) {
+    std::vector<RegionCell> shell_cells;
+    for (std::size_t k = 0; k < cx.cells().size(); ++k)
+      if (cx.included[k]) shell_cells.push_back(cx.cells()[k]);
+    rep.shell_profile = porosity::shell_profile(cx.packing, cx.kept, shell_cells, cx.R, rep.bed_z_min, rep.bed_z_max,
+                                                rep.profile_bin);
+  }
+  if (o.window_profiles)
+    for (const PorosityWindow& w : rep.windows)
+      rep.window_profiles.push_back(porosity::surface_profile(cx.packing, cx.kept, cx.scene, w.z_min, w.z_max, rep.profile_bin));
+}
+
+StructureSummary structure(const AnalysisReport& rep, const Context& cx) {
+  porosity::StructureDomain domain;
+  domain.level = rep.level;
+  for (const RegionCell& c : cx.cells()) domain.free_area += c.area;
+  const double level = rep.level;
+  domain.region_of = [&cx, level](const Vec3& x) { return x.z() < 0 || x.z() > level ? -1 : cx.index.locate(x.x(), x.y()); };
+  domain.boundary_distance = [&cx, level](const Vec3& x) {
+    return std::min({x.z(), level - x.z(), side_wall_distance(cx.walls, x)});
+  };
+  porosity::StructureRequest request;
+  request.laguerre = cx.options.laguerre;
+  request.laguerre_clip_points = cx.options.laguerre_clip_points;
+  request.seed = cx.scene.seed * 31ULL + 5;
+  return porosity::summarise_structure(cx.packing, cx.kept, rep.bed_z_min, rep.bed_z_max, rep.mean_diameter, domain,
+                                       request);
+}
+
+// Correlations at D/d and per cell at D'/d, and the permeability of the cells as parallel channels.
+void correlations_and_permeability(AnalysisReport& rep, const Context& cx) {
+  const double d = rep.mean_diameter, R = cx.R;
+  rep.D_over_d = cx.scene.container.diameter / d;
+  rep.jeschar = porosity::jeschar_porosity(rep.D_over_d);
+  rep.sonntag = porosity::sonntag_porosity(rep.D_over_d);
+  rep.de_klerk = porosity::de_klerk_porosity(rep.D_over_d);
+  const double ds = rep.sauter_diameter;
+  double flow = 0.0, flow_corr = 0.0, area_sum = 0.0;
+  for (CellPorosity& cp : rep.cells) {
+    cp.gap = 2 * cp.cell.max_radius;
+    cp.gap_over_d = cp.gap / d;
+    if (cp.gap_over_d > 0) {
+      cp.jeschar = porosity::jeschar_porosity(cp.gap_over_d);
+      cp.sonntag = porosity::sonntag_porosity(cp.gap_over_d);
+      cp.de_klerk = porosity::de_klerk_porosity(cp.gap_over_d);
+    }
+    if (!cp.accessible || !(cp.porosity < 1.0) || cp.gap <= 0) continue;  // NaN porosity: no channel
+    cp.permeability = porosity::wall_corrected_permeability(ds, cp.gap, cp.porosity);
+    flow += cp.permeability * cp.cell.area;
+    flow_corr += porosity::wall_corrected_permeability(ds, cp.gap, std::min(0.99, cp.de_klerk)) * cp.cell.area;
+    area_sum += cp.cell.area;
+  }
+  rep.permeability = area_sum > 0 ? flow / area_sum : 0.0;
+  const AnalysisOptions& o = cx.options;
+  rep.reference_source = o.reference_porosity ? "given" : "de_klerk";
+  rep.reference_porosity = o.reference_porosity ? *o.reference_porosity : rep.de_klerk;
+  rep.reference_permeability = porosity::wall_corrected_permeability(ds, 2 * R, rep.reference_porosity);
+  const double container_area = M_PI * R * R;
+  rep.flow_gain = flow / (rep.reference_permeability * container_area) - 1.0;
+  rep.flow_gain_correlation =
+      flow_corr / (porosity::wall_corrected_permeability(ds, 2 * R, rep.de_klerk) * container_area) - 1.0;
+}
+
 }  // namespace
+
+AnalysisOptions table_analysis() {
+  AnalysisOptions o;
+  o.profile = false;
+  o.structure = false;
+  o.laguerre = false;
+  return o;
+}
 
 AnalysisReport analyse(const Packing& packing, const Scene& scene) { return analyse(packing, scene, AnalysisOptions{}); }
 
@@ -146,339 +438,54 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
   rep.overlaps_subtracted = options.subtract_overlaps;
   rep.spheres = static_cast<std::int64_t>(packing.size());
   rep.container_diameter = scene.container.diameter;
-  const double R = outer_face_radius(scene);
+  Context cx(packing, scene, options);
+  cx.stages_total = 4 + (rep.method == "mc") + (options.profile || options.shell_profile || options.window_profiles) +
+                    options.structure;
+  measure_sizes(rep, packing);
 
-  // Particle sizes from the packing itself (it may come from a file).
-  double sum_d = 0.0, sum_r2 = 0.0, sum_r3 = 0.0;
-  rep.min_radius = INFINITY;
-  for (Eigen::Index i = 0; i < packing.radii.size(); ++i) {
-    const double r = packing.radii[i];
-    sum_d += 2 * r;
-    sum_r2 += r * r;
-    sum_r3 += r * r * r;
-    rep.min_radius = std::min(rep.min_radius, r);
-    rep.max_radius = std::max(rep.max_radius, r);
-  }
-  rep.mean_diameter = sum_d / static_cast<double>(packing.size());
-  rep.sauter_diameter = 2 * sum_r3 / sum_r2;
-  const double d = rep.mean_diameter;
-
-  // Levelling.
-  rep.column_width = column_width_diameters * d;
-  rep.level = free_surface_level(packing, R, rep.column_width, rep.columns, rep.level_x, rep.level_y);
-  std::vector<std::int32_t> kept;
+  // Faults of the packing as given, and the pair overlaps the windows may need.
+  std::vector<std::int32_t> in_container;
   for (std::int32_t i = 0; i < static_cast<std::int32_t>(packing.size()); ++i)
-    if (packing.centres(2, i) <= rep.level) kept.push_back(i);
-  rep.spheres_below_level = static_cast<std::int64_t>(kept.size());
+    if (porosity::centre_in_container(cx.walls, packing.centres.col(i))) in_container.push_back(i);
+  const std::vector<porosity::Overlap> all_overlaps = porosity::find_overlaps(
+      packing, in_container, rep.max_radius, Vec3(-cx.R, -cx.R, 0), Vec3(cx.R, cx.R, scene.container.height));
+  rep.faults = porosity::find_faults(packing, cx.walls, all_overlaps);
+  for (const std::string& m : rep.faults.messages(rep.spheres)) rep.warnings.push_back(m);
+  cx.stage_done();
 
-  rep.floor_margin = floor_margin_diameters * d;
-  rep.bed_z_min = rep.floor_margin;
-  rep.bed_z_max = rep.level - rep.max_radius;
-  const double span = rep.bed_z_max - rep.bed_z_min;
-  if (span < ap.window_height)
-    throw InputError("analysis.window_height",
-                     "the levelled bed (z = " + mm(rep.bed_z_min) + " .. " + mm(rep.bed_z_max) + ": " +
-                         "3 mean diameters above the floor to the level " + mm(rep.level) + " minus the largest radius) is " +
-                         mm(std::max(0.0, span)) + " high, less than one " + mm(ap.window_height) +
-                         " window (lowest column top at x = " + mm(rep.level_x) + ", y = " + mm(rep.level_y) +
-                         "); use a taller bed or a smaller analysis.window_height");
-  for (std::int32_t i : kept) {
-    const double z = packing.centres(2, i);
-    if (z >= rep.bed_z_min && z <= rep.bed_z_max) ++rep.spheres_in_bed;
-  }
+  const porosity::BedLevel bed = porosity::level_bed(packing, cx.index, cx.R, column_width_diameters * rep.mean_diameter,
+                                                     rep.min_radius, rep.max_radius);
+  level_and_span(rep, cx, bed);
+  lay_out_cells_and_windows(rep, cx, bed);
+  cx.stage_done();
 
-  // Cells.
-  const std::vector<RegionCell> cells = region_cells(scene);
-  std::vector<porosity::CrossSection> sections;
-  for (const RegionCell& c : cells) sections.push_back(porosity::cell_section(c));
-  std::vector<char> included(cells.size(), 1);
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    CellPorosity cp;
-    cp.cell = cells[k];
-    cp.accessible = cells[k].max_radius >= rep.min_radius * (1 - 1e-12);
-    cp.z_min = rep.bed_z_min;
-    cp.z_max = rep.bed_z_max;
-    cp.free_volume = cells[k].area * span;
-    if (!cp.accessible && ap.exclude_inaccessible) {
-      included[k] = 0;
-      rep.excluded_cells.push_back(cells[k].name);
-    }
-    rep.cells.push_back(cp);
-  }
-  double included_area = 0.0;
-  for (std::size_t k = 0; k < cells.size(); ++k)
-    if (included[k]) included_area += cells[k].area;
+  std::vector<double> window_solid, cell_solid;
+  exact_solid_volumes(rep, cx, window_solid, cell_solid);
+  // Only pairs of spheres kept below the level are part of the analysed bed.
+  std::vector<porosity::Overlap> overlaps;
+  for (const porosity::Overlap& o : all_overlaps)
+    if (packing.centres(2, o.i) <= rep.level && packing.centres(2, o.j) <= rep.level) overlaps.push_back(o);
+  correct_overlaps(rep, cx, overlaps, window_solid, cell_solid);
+  exact_porosities(rep, window_solid, cell_solid);
+  cx.stage_done();
 
-  // Windows.
-  const int nw = ap.window_count;
-  for (int w = 0; w < nw; ++w) {
-    PorosityWindow win;
-    win.z_min = nw == 1 ? rep.bed_z_min + 0.5 * (span - ap.window_height)
-                        : rep.bed_z_min + w * (span - ap.window_height) / (nw - 1);
-    win.z_max = win.z_min + ap.window_height;
-    win.free_volume = included_area * ap.window_height;
-    rep.windows.push_back(win);
-  }
-
-  // Overlaps (DEM): total, in the bed, and per window / cell by contact point.
-  const std::vector<Overlap> overlaps = find_overlaps(packing, kept, rep.max_radius);
-  for (const Overlap& o : overlaps) {
-    rep.overlap_volume_total += o.volume;
-    rep.max_overlap = std::max(rep.max_overlap, o.depth);
-    if (o.point.z() >= rep.bed_z_min && o.point.z() <= rep.bed_z_max) rep.overlap_volume_bed += o.volume;
-  }
-  const porosity::CellIndex index(cells);
-
-  // Exact solid volume: windows use the whole disk (closed form for almost every sphere) minus what
-  // lies in excluded cells; cells use their own cross-sections over the bed span.
-  const porosity::CrossSection disk = porosity::annulus_section(0.0, R);
-  // Fixed chunks of spheres, each summed on its own and the chunks added in order: the same bits for
-  // any thread count and schedule.
-  const int nk = static_cast<int>(kept.size());
-  const int chunk = 512, n_chunks = (nk + chunk - 1) / chunk;
-  const std::size_t stride = static_cast<std::size_t>(nw) + cells.size();
-  std::vector<double> partial(static_cast<std::size_t>(n_chunks) * stride, 0.0);
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int ch = 0; ch < n_chunks; ++ch) {
-    double* ws = &partial[static_cast<std::size_t>(ch) * stride];
-    double* cs = ws + nw;
-    for (int a = ch * chunk; a < std::min(nk, (ch + 1) * chunk); ++a) {
-      const std::int32_t i = kept[static_cast<std::size_t>(a)];
-      const Vec3 x = packing.centres.col(i);
-      const double r = packing.radii[i];
-      for (int w = 0; w < nw; ++w) {
-        const PorosityWindow& win = rep.windows[static_cast<std::size_t>(w)];
-        if (x.z() + r <= win.z_min || x.z() - r >= win.z_max) continue;
-        ws[w] += porosity::sphere_volume_in(Region{win.z_min, win.z_max, disk}, x, r);
-      }
-      const double c = std::hypot(x.x(), x.y()), phi = std::atan2(x.y(), x.x());
-      const bool in_bed = x.z() + r > rep.bed_z_min && x.z() - r < rep.bed_z_max;
-      for (std::size_t k = 0; k < cells.size(); ++k) {
-        if (!may_touch(cells[k], c, phi, r)) continue;
-        if (in_bed) cs[k] += porosity::sphere_volume_in(Region{rep.bed_z_min, rep.bed_z_max, sections[k]}, x, r);
-        if (included[k]) continue;
-        for (int w = 0; w < nw; ++w) {
-          const PorosityWindow& win = rep.windows[static_cast<std::size_t>(w)];
-          if (x.z() + r <= win.z_min || x.z() - r >= win.z_max) continue;
-          ws[w] -= porosity::sphere_volume_in(Region{win.z_min, win.z_max, sections[k]}, x, r);
-        }
-      }
-    }
-  }
-  std::vector<double> window_solid(static_cast<std::size_t>(nw), 0.0), cell_solid(cells.size(), 0.0);
-  for (int ch = 0; ch < n_chunks; ++ch) {
-    const double* ws = &partial[static_cast<std::size_t>(ch) * stride];
-    for (int w = 0; w < nw; ++w) window_solid[static_cast<std::size_t>(w)] += ws[w];
-    for (std::size_t k = 0; k < cells.size(); ++k) cell_solid[k] += ws[static_cast<std::size_t>(nw) + k];
-  }
-  if (options.subtract_overlaps)
-    for (const Overlap& o : overlaps) {
-      const int k = index.locate(o.point.x(), o.point.y());
-      for (int w = 0; w < nw; ++w) {
-        const PorosityWindow& win = rep.windows[static_cast<std::size_t>(w)];
-        if (o.point.z() >= win.z_min && o.point.z() < win.z_max && (k < 0 || included[static_cast<std::size_t>(k)]))
-          window_solid[static_cast<std::size_t>(w)] -= o.volume;
-      }
-      if (k >= 0 && o.point.z() >= rep.bed_z_min && o.point.z() < rep.bed_z_max) cell_solid[static_cast<std::size_t>(k)] -= o.volume;
-    }
-  std::vector<double> exact_values;
-  for (int w = 0; w < nw; ++w) {
-    PorosityWindow& win = rep.windows[static_cast<std::size_t>(w)];
-    win.solid_volume = window_solid[static_cast<std::size_t>(w)];
-    win.exact_porosity = 1.0 - win.solid_volume / win.free_volume;
-    win.porosity = win.exact_porosity;
-    exact_values.push_back(win.exact_porosity);
-  }
-  rep.exact_bulk_mean = mean(exact_values);
-  rep.exact_bulk_std = sample_std(exact_values);
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    CellPorosity& cp = rep.cells[k];
-    cp.solid_volume = cell_solid[k];
-    cp.porosity = cp.free_volume > 0 ? 1.0 - cp.solid_volume / cp.free_volume : 1.0;
-  }
-
-  // Monte Carlo windows, when selected: mc_points shared evenly by the windows.
-  rep.bulk_mean = rep.exact_bulk_mean;
-  rep.bulk_std = rep.exact_bulk_std;
-  // Built only for the Monte Carlo parts.
-  std::optional<porosity::SphereLocator> locator;
-  if (rep.method == "mc" || options.wall_distance_profile_points > 0) locator.emplace(packing, kept);
-  porosity::FreeSpace in_free;
-  in_free.contains = [&](double x, double y) {
-    const int k = index.locate(x, y);
-    return k >= 0 && included[static_cast<std::size_t>(k)];
-  };
-  const WallSet walls = build_walls(scene);
-  const double z_probe = 0.5 * (rep.bed_z_min + rep.bed_z_max);
-  auto wall_distance = [&](double x, double y) {
-    double dist = INFINITY;
-    for (const Wall& wall : walls.walls) {
-      if (std::holds_alternative<Floor>(wall)) continue;
-      dist = std::min(dist, std::fabs(signed_distance(wall, Vec3(x, y, z_probe))));
-    }
-    return dist;
-  };
-  // Cells meet only at walls, except where plates start off the axis: there sectors also meet on
-  // the plates' centre-lines continued to the axis.
-  in_free.boundary_distance = [&](double x, double y) {
-    double dist = wall_distance(x, y);
-    const double inner = scene.plates.inner_radius;
-    if (inner > 0)
-      for (double a : scene.plates.angles) {
-        const double u = std::clamp(x * std::cos(a) + y * std::sin(a), 0.0, inner);
-        dist = std::min(dist, std::hypot(x - u * std::cos(a), y - u * std::sin(a)));
-      }
-    return dist;
-  };
   if (rep.method == "mc") {
-    const std::int64_t per_window = std::max<std::int64_t>(1, ap.mc_points / nw);
-    std::vector<double> mc_values;
-    double var_sum = 0.0;
-    for (int w = 0; w < nw; ++w) {
-      PorosityWindow& win = rep.windows[static_cast<std::size_t>(w)];
-      const auto res = porosity::monte_carlo_porosity(*locator, in_free, R, win.z_min, win.z_max, per_window,
-                                                      scene.seed * 1000003ULL + static_cast<std::uint64_t>(w));
-      win.mc_porosity = res.porosity;
-      win.mc_standard_error = res.standard_error;
-      win.mc_points = res.points;
-      win.porosity = res.porosity;
-      mc_values.push_back(res.porosity);
-      var_sum += res.standard_error * res.standard_error;
-      rep.mc_points += res.points;
-    }
-    rep.mc_bulk_mean = mean(mc_values);
-    rep.mc_bulk_std = sample_std(mc_values);
-    rep.mc_standard_error = std::sqrt(var_sum) / nw;
-    rep.bulk_mean = *rep.mc_bulk_mean;
-    rep.bulk_std = *rep.mc_bulk_std;
+    monte_carlo_windows(rep, cx);
+    cx.stage_done();
   }
-
-  // Radial profile over the bed span.
-  rep.profile_bin = ap.profile_bin > 0 ? ap.profile_bin : d / 40;
-  rep.profile = porosity::surface_profile(packing, kept, scene, rep.bed_z_min, rep.bed_z_max, rep.profile_bin);
-  if (options.shell_profile) {
-    std::vector<RegionCell> shell_cells;
-    for (std::size_t k = 0; k < cells.size(); ++k)
-      if (included[k]) shell_cells.push_back(cells[k]);
-    rep.shell_profile = porosity::shell_profile(packing, kept, shell_cells, R, rep.bed_z_min, rep.bed_z_max, rep.profile_bin);
+  if (!std::isfinite(rep.bulk_mean))
+    throw InputError("packing", "no bulk porosity: " + rep.warnings.back() +
+                                    "; analyse with analysis.porosity_method = \"mc\", which counts shared volume once");
+  if (options.profile || options.shell_profile || options.window_profiles) {
+    profiles(rep, cx);
+    cx.stage_done();
   }
-  if (options.window_profiles)
-    for (const PorosityWindow& w : rep.windows)
-      rep.window_profiles.push_back(porosity::surface_profile(packing, kept, scene, w.z_min, w.z_max, rep.profile_bin));
-  if (options.wall_distance_profile_points > 0) {
-    rep.wall_profile_bin = std::max(rep.profile_bin, d / 20);
-    rep.wall_profile = porosity::wall_distance_profile(*locator, in_free, wall_distance, R, rep.bed_z_min, rep.bed_z_max,
-                                                       rep.wall_profile_bin, R, options.wall_distance_profile_points,
-                                                       scene.seed * 7919ULL + 17);
-  }
-
-  // Structure.
   if (options.structure) {
-    StructureSummary st;
-    std::vector<std::int32_t> refs;
-    for (std::int32_t i : kept) {
-      const double z = packing.centres(2, i);
-      if (z >= rep.bed_z_min && z <= rep.bed_z_max) refs.push_back(i);
-    }
-    st.references = static_cast<std::int64_t>(refs.size());
-    double free_area = 0.0;
-    for (const RegionCell& c : cells) free_area += c.area;
-    st.number_density = static_cast<double>(kept.size()) / (free_area * rep.level);
-    st.rdf_bin = d / 50;
-    const double level = rep.level;
-    auto inside = [&](const Vec3& x) { return x.z() >= 0 && x.z() <= level && index.locate(x.x(), x.y()) >= 0; };
-    st.rdf = porosity::radial_distribution(packing, refs, kept, st.number_density, 4 * d, st.rdf_bin, inside);
-    const porosity::BondOrder bo = porosity::bond_order(packing, refs, kept, st.neighbour_cutoff);
-    std::int64_t crystal = 0;
-    for (std::size_t a = 0; a < refs.size(); ++a) {
-      st.q4_mean += bo.q4[a];
-      st.q6_mean += bo.q6[a];
-      crystal += bo.crystal_like[a];
-    }
-    if (!refs.empty()) {
-      st.q4_mean /= static_cast<double>(refs.size());
-      st.q6_mean /= static_cast<double>(refs.size());
-      st.crystal_fraction = static_cast<double>(crystal) / static_cast<double>(refs.size());
-    }
-    st.ordered = st.crystal_fraction > st.ordered_threshold;
-    const std::vector<int> z = porosity::coordination_numbers(packing, refs, kept, st.contact_tolerance);
-    for (int v : z) {
-      if (static_cast<std::size_t>(v) >= st.coordination_histogram.size()) st.coordination_histogram.resize(static_cast<std::size_t>(v) + 1, 0);
-      ++st.coordination_histogram[static_cast<std::size_t>(v)];
-      st.mean_coordination += v;
-    }
-    if (!z.empty()) st.mean_coordination /= static_cast<double>(z.size());
-    if (options.laguerre) {
-      auto region_of = [&](const Vec3& x) { return x.z() < 0 || x.z() > level ? -1 : index.locate(x.x(), x.y()); };
-      auto domain_distance = [&](const Vec3& x) {
-        double dist = std::min(x.z(), level - x.z());
-        for (const Wall& wall : walls.walls)
-          if (!std::holds_alternative<Floor>(wall)) dist = std::min(dist, std::fabs(signed_distance(wall, x)));
-        return dist;
-      };
-      const porosity::LaguerreResult lg = porosity::laguerre_analysis(
-          packing, kept, refs, rep.bed_z_min, rep.bed_z_max, region_of, domain_distance, options.laguerre_clip_points,
-          scene.seed * 31ULL + 5);
-      st.laguerre = true;
-      st.laguerre_cells = static_cast<std::int64_t>(refs.size());
-      st.laguerre_hidden = lg.hidden;
-      st.local_packing_fraction_histogram.assign(static_cast<std::size_t>(std::lround(1 / st.local_packing_fraction_bin)), 0);
-      std::int64_t interior = 0;
-      for (std::size_t a = 0; a < refs.size(); ++a) {
-        const double phi = lg.local_packing_fraction[a];
-        st.local_packing_fraction_mean += phi;
-        if (lg.clipped[a]) ++st.laguerre_clipped;
-        else {
-          st.local_packing_fraction_interior_mean += phi;
-          ++interior;
-        }
-        const std::size_t b = std::min(st.local_packing_fraction_histogram.size() - 1,
-                                       static_cast<std::size_t>(phi / st.local_packing_fraction_bin));
-        ++st.local_packing_fraction_histogram[b];
-      }
-      if (!refs.empty()) st.local_packing_fraction_mean /= static_cast<double>(refs.size());
-      if (interior > 0) st.local_packing_fraction_interior_mean /= static_cast<double>(interior);
-      st.pore_diameter_bin = d / 40;
-      st.pore_diameter_histogram.assign(80, 0);  // up to 2 d; the last bin holds everything larger
-      for (double pd : lg.pore_diameters) {
-        st.pore_diameter_mean += pd;
-        const std::size_t b = std::min<std::size_t>(79, static_cast<std::size_t>(pd / st.pore_diameter_bin));
-        ++st.pore_diameter_histogram[b];
-      }
-      if (!lg.pore_diameters.empty()) st.pore_diameter_mean /= static_cast<double>(lg.pore_diameters.size());
-    }
-    rep.structure = st;
+    rep.structure = structure(rep, cx);
+    cx.stage_done();
   }
-
-  // Correlations and permeability.
-  rep.D_over_d = scene.container.diameter / d;
-  rep.jeschar = porosity::jeschar_porosity(rep.D_over_d);
-  rep.sonntag = porosity::sonntag_porosity(rep.D_over_d);
-  rep.de_klerk = porosity::de_klerk_porosity(rep.D_over_d);
-  const double ds = rep.sauter_diameter;
-  double flow = 0.0, flow_corr = 0.0, area_sum = 0.0;
-  for (CellPorosity& cp : rep.cells) {
-    cp.gap = 2 * cp.cell.max_radius;
-    cp.gap_over_d = cp.gap / d;
-    if (cp.gap_over_d > 0) {
-      cp.jeschar = porosity::jeschar_porosity(cp.gap_over_d);
-      cp.sonntag = porosity::sonntag_porosity(cp.gap_over_d);
-      cp.de_klerk = porosity::de_klerk_porosity(cp.gap_over_d);
-    }
-    if (!cp.accessible || cp.porosity >= 1.0 || cp.gap <= 0) continue;
-    cp.permeability = porosity::wall_corrected_permeability(ds, cp.gap, cp.porosity);
-    flow += cp.permeability * cp.cell.area;
-    flow_corr += porosity::wall_corrected_permeability(ds, cp.gap, std::min(0.99, cp.de_klerk)) * cp.cell.area;
-    area_sum += cp.cell.area;
-  }
-  rep.permeability = area_sum > 0 ? flow / area_sum : 0.0;
-  rep.reference_source = options.reference_porosity ? "given" : "de_klerk";
-  rep.reference_porosity = options.reference_porosity ? *options.reference_porosity : rep.de_klerk;
-  rep.reference_permeability = porosity::wall_corrected_permeability(ds, 2 * R, rep.reference_porosity);
-  const double container_area = M_PI * R * R;
-  rep.flow_gain = flow / (rep.reference_permeability * container_area) - 1.0;
-  rep.flow_gain_correlation =
-      flow_corr / (porosity::wall_corrected_permeability(ds, 2 * R, rep.de_klerk) * container_area) - 1.0;
+  correlations_and_permeability(rep, cx);
+  cx.stage_done();
   return rep;
 }
 
@@ -490,8 +497,11 @@ nlohmann::json to_json(const AnalysisReport& r) {
   por["bed"] = {{"z_min", r.bed_z_min}, {"z_max", r.bed_z_max}, {"floor_margin", r.floor_margin},
                 {"column_width", r.column_width}, {"columns", r.columns},
                 {"level_column_x", r.level_x}, {"level_column_y", r.level_y},
-                {"definition", "level = lowest column top (columns 2 mean diameters wide); bed = 3 mean diameters above the floor "
-                               "to level minus the largest radius; spheres centred above the level excluded"}};
+                {"definition", "level = lowest column top (columns 2 mean diameters wide) over the cells that admit every "
+                               "particle size; bed = 3 mean diameters above the floor to level minus the largest radius; "
+                               "spheres centred above the level excluded; cells admitting only smaller sizes have their own "
+                               "level and, when filled below the bed's top, are under-filled: porosity over their own span, "
+                               "left out of the windows"}};
   por["spheres"] = {{"total", r.spheres}, {"below_level", r.spheres_below_level}, {"in_bed", r.spheres_in_bed}};
   json bulk = {{"mean", r.bulk_mean}, {"std", r.bulk_std}, {"method", r.method},
                {"exact_mean", r.exact_bulk_mean}, {"exact_std", r.exact_bulk_std}};
@@ -522,18 +532,26 @@ nlohmann::json to_json(const AnalysisReport& r) {
                      {"area", c.cell.area}, {"max_radius", c.cell.max_radius}, {"solid_volume", c.solid_volume},
                      {"free_volume", c.free_volume}, {"gap", c.gap}, {"gap_over_d", c.gap_over_d},
                      {"jeschar", c.jeschar}, {"sonntag", c.sonntag}, {"de_klerk", c.de_klerk},
-                     {"permeability", c.permeability}});
+                     {"permeability", c.permeability}, {"level", c.level},
+                     {"admits_all_sizes", c.admits_all_sizes}, {"under_filled", c.under_filled}});
   por["cells"] = cells;
   por["excluded_cells"] = r.excluded_cells;
+  por["under_filled_cells"] = r.under_filled_cells;
   por["exclude_inaccessible"] = r.exclude_inaccessible;
+  const porosity::PackingFaults& f = r.faults;
+  por["faults"] = {{"tolerance", f.tolerance}, {"outside_container", f.outside_container}, {"in_walls", f.in_walls},
+                   {"overlapping_pairs", f.overlapping_pairs}, {"max_overlap_relative", f.max_overlap_relative},
+                   {"max_wall_overlap_relative", f.max_wall_overlap_relative},
+                   {"definition", "spheres centred outside the container; spheres overlapping a wall, and pairs overlapping "
+                                  "each other, by more than tolerance times the (smaller) diameter"}};
   por["overlap"] = {{"total_volume", r.overlap_volume_total}, {"bed_volume", r.overlap_volume_bed},
                     {"max_depth", r.max_overlap}, {"subtracted", r.overlaps_subtracted}};
   por["profile"] = {{"method", "surface"}, {"reference", "outer wall"}, {"bin", r.profile_bin},
                     {"points", r.profile.size()}};
   if (!r.shell_profile.empty()) por["shell_profile"] = {{"method", "shell (exact)"}, {"bin", r.profile_bin}, {"points", r.shell_profile.size()}};
   if (!r.window_profiles.empty()) por["window_profiles"] = r.window_profiles.size();
-  por["wall_profile"] = {{"method", "shell (Monte Carlo)"}, {"reference", "nearest wall"}, {"bin", r.wall_profile_bin},
-                         {"points", r.wall_profile.size()}};
+  // Kept for scripts that read it: the nearest-wall profile was never written to a file and is no longer computed.
+  por["wall_profile"] = {{"method", "not computed"}, {"reference", "nearest wall"}, {"bin", 0.0}, {"points", 0}};
   por["particles"] = {{"mean_diameter", r.mean_diameter}, {"sauter_diameter", r.sauter_diameter},
                       {"min_radius", r.min_radius}, {"max_radius", r.max_radius}};
   json out;
@@ -594,12 +612,6 @@ void write_window_profiles_csv(std::ostream& out, const AnalysisReport& r) {
     for (const auto& prof : r.window_profiles) out << ',' << (k < prof.size() ? prof[k].porosity : std::nan(""));
     out << '\n';
   }
-}
-
-void write_wall_profile_csv(std::ostream& out, const AnalysisReport& r) {
-  out << "distance_m,porosity,standard_error\n";
-  out.precision(10);
-  for (const porosity::WallDistanceBin& b : r.wall_profile) out << b.distance << ',' << b.porosity << ',' << b.standard_error << '\n';
 }
 
 void write_rdf_csv(std::ostream& out, const AnalysisReport& r) {

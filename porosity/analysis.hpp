@@ -1,13 +1,13 @@
 #pragma once
-// The porosity-and-structure report of one packing in one scene: levelled bed, bulk porosity in
-// control windows, per-cell table, radial profile, structure, correlations and permeability.
+// The porosity-and-structure report of one packing in one scene, computed in stages a caller can pick
+// (AnalysisOptions): packing faults, levelling and bed span, cells and windows, exact solid volumes,
+// overlap correction, Monte Carlo, profiles, structure (with Laguerre), correlations and permeability.
 //
-// Conventions (see also docs/design.md, "Porosity and structure"):
-// - Level: the horizontal cross-section is covered by square columns 2 mean diameters wide (only
-//   columns lying wholly inside the outer wall's face); a column's top is the highest sphere top
-//   (z + r) among the spheres centred in it; the level is the lowest top over the non-empty columns,
-//   i.e. the lowest point of the free surface at the scale of a couple of particles. Spheres centred
-//   above the level are excluded.
+// Conventions (see also docs/design.md, "Porosity and structure", and porosity/README.md):
+// - Level: see porosity/bed_level.hpp. Cells that admit every particle size set the bed's level; the
+//   others get their own, and those filled below the bed's top are "under-filled": their porosity is
+//   taken over their own filled span and they are left out of the windows (named in `warnings`).
+//   Spheres centred above the level are excluded.
 // - Levelled bed: z from `floor_margin` = 3 mean diameters (the floor's layering has faded there) to
 //   level - largest radius (no excluded sphere reaches below it). Windows, cells, profile and
 //   structure all use this span.
@@ -17,7 +17,9 @@
 // - Bulk: mean and sample standard deviation (n - 1) of the window porosities; with
 //   exclude_inaccessible the cells no particle fits into are removed from every window.
 // - Exact solid volume counts DEM overlaps twice unless options.subtract_overlaps (each pair lens is
-//   removed from the window/cell holding the contact point); Monte Carlo counts them once.
+//   removed from the window/cell holding the contact point); Monte Carlo counts them once. A porosity
+//   that would fall outside [0, 1] (spheres sharing space) is reported as NaN (null) with a warning;
+//   when the selected bulk value is one of them the analysis is an InputError on "packing".
 #include <cstdint>
 #include <optional>
 #include <ostream>
@@ -27,27 +29,33 @@
 #include <nlohmann/json.hpp>
 
 #include "core/packing.hpp"
+#include "core/progress.hpp"
 #include "core/scene.hpp"
 #include "geometry/region_cells.hpp"
+#include "porosity/packing_faults.hpp"
 #include "porosity/radial_profile.hpp"
-#include "porosity/structure.hpp"
-#include "porosity/wall_distance_profile.hpp"
+#include "porosity/structure_summary.hpp"
 
 namespace packbed {
 
+// Which stages run. Levelling, cells, windows, exact solids and correlations always do (they are
+// cheap and every table needs them); the rest on request.
 struct AnalysisOptions {
   bool subtract_overlaps = false;
   // Porosity of the same container without inserts (e.g. from a run of that scene); when absent the
   // reference is the De Klerk correlation at D/d.
   std::optional<double> reference_porosity;
-  bool structure = true;  // RDF, bond order, coordination
-  // Monte Carlo points for the porosity against distance from the nearest wall (0 = skip).
-  std::int64_t wall_distance_profile_points = 1'000'000;
+  bool profile = true;            // surface profile against the distance from the outer wall
   bool shell_profile = false;     // exact annular-shell profile beside the surface one (slower)
   bool window_profiles = false;   // surface profile of each control window as well
+  bool structure = true;          // RDF, bond order, coordination
   bool laguerre = true;           // radical tessellation (with structure)
   int laguerre_clip_points = 400; // Monte Carlo points per clipped cell
+  Progress progress;              // stages done out of stages selected (optional)
 };
+
+// Only what the porosity tables of `sweep` and `calibrate` read: bulk, cells, permeability.
+AnalysisOptions table_analysis();
 
 struct PorosityWindow {
   double z_min = 0.0, z_max = 0.0;
@@ -65,34 +73,14 @@ struct CellPorosity {
   double porosity = 0.0;        // exact
   double solid_volume = 0.0, free_volume = 0.0;
   bool accessible = true;
+  bool admits_all_sizes = true; // max_radius reaches the largest particle: fills like the bulk
+  bool under_filled = false;    // filled below the bed's top: porosity over its own span, not in windows
+  double level = 0.0;           // [m] the cell's own level (the bed level for bulk cells)
   double gap = 0.0;             // D' [m]: diameter of the largest circle inscribed in the cell (the
                                 // annulus width, or the innermost cylinder's diameter)
   double gap_over_d = 0.0;
   double jeschar = 0.0, sonntag = 0.0, de_klerk = 0.0;  // correlations at D'/d
   double permeability = 0.0;    // Kozeny–Carman with Mehta–Hawley at D', measured porosity [m^2]
-};
-
-struct StructureSummary {
-  std::vector<porosity::RdfBin> rdf;
-  double rdf_bin = 0.0, number_density = 0.0;
-  std::int64_t references = 0;
-  double q4_mean = 0.0, q6_mean = 0.0;
-  double neighbour_cutoff = 1.2;     // times the sum of radii
-  double crystal_fraction = 0.0;     // crystal-like particles (>= 7 solid bonds)
-  bool ordered = false;              // crystal_fraction > ordered_threshold
-  double ordered_threshold = 0.10;
-  double contact_tolerance = 0.01;   // relative gap for a contact
-  double mean_coordination = 0.0;
-  std::vector<std::int64_t> coordination_histogram;  // index = number of contacts
-  // Laguerre (radical) tessellation, see porosity/laguerre.hpp.
-  bool laguerre = false;
-  std::int64_t laguerre_cells = 0, laguerre_clipped = 0, laguerre_hidden = 0;
-  double local_packing_fraction_mean = 0.0;           // all reference cells
-  double local_packing_fraction_interior_mean = 0.0;  // unclipped cells only (exact volumes)
-  double local_packing_fraction_bin = 0.02;
-  std::vector<std::int64_t> local_packing_fraction_histogram;  // bins [k, k+1) * bin over [0, 1]
-  double pore_diameter_mean = 0.0, pore_diameter_bin = 0.0;    // [m]
-  std::vector<std::int64_t> pore_diameter_histogram;           // bins [k, k+1) * bin, last = [2d, inf)
 };
 
 struct AnalysisReport {
@@ -115,15 +103,17 @@ struct AnalysisReport {
   bool overlaps_subtracted = false;
 
   std::vector<CellPorosity> cells;
-  std::vector<std::string> excluded_cells;
+  std::vector<std::string> excluded_cells;      // left out of the windows: inaccessible or under-filled
+  std::vector<std::string> under_filled_cells;
   bool exclude_inaccessible = true;
+
+  porosity::PackingFaults faults;
+  std::vector<std::string> warnings;  // what the numbers cannot be trusted for (faults, under-filled cells, ...)
 
   std::vector<porosity::ProfilePoint> profile;  // against distance from the outer wall (surface method)
   double profile_bin = 0.0;
   std::vector<porosity::ProfilePoint> shell_profile;  // exact annular shells, same bin (option)
   std::vector<std::vector<porosity::ProfilePoint>> window_profiles;  // surface method per window (option)
-  std::vector<porosity::WallDistanceBin> wall_profile;  // against distance from the nearest wall (shell, MC)
-  double wall_profile_bin = 0.0;
 
   std::optional<StructureSummary> structure;
 
@@ -150,7 +140,6 @@ void write_rdf_csv(std::ostream& out, const AnalysisReport& report);      // r_m
 void write_shell_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity
 // distance_m,window_1,...,window_n (surface method per control window)
 void write_window_profiles_csv(std::ostream& out, const AnalysisReport& report);
-void write_wall_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity,standard_error
 std::string profile_svg(const AnalysisReport& report);
 std::string rdf_svg(const AnalysisReport& report);
 

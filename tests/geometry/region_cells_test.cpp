@@ -198,10 +198,9 @@ TEST_CASE("region cells partition the free cross-section (cells vs wall solids)"
       const Vec3 p(x, y, s.container.height / 2);
       bool in_wall = false;
       for (std::size_t w = 2; w < walls.walls.size(); ++w) in_wall = in_wall || test::inside_solid(walls.walls[w], p, 0);
-      int owners = 0, owner = -1;
+      int owners = 0;
       for (std::size_t c = 0; c < cells.size(); ++c)
-        if (contains(cells[c], x, y)) ++owners, owner = static_cast<int>(c);
-      CHECK(locate(cells, x, y) == owner);
+        if (contains(cells[c], x, y)) ++owners;
       INFO("point " << x << ", " << y << (in_wall ? " in a wall" : " free"));
       CHECK(owners == (in_wall ? 0 : 1));
       free += !in_wall;

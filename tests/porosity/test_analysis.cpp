@@ -32,7 +32,6 @@ TEST_CASE("exact and Monte Carlo window porosities agree within 4 sigma", "[phys
   s.analysis.mc_points = 1'500'000;
   AnalysisOptions o;
   o.structure = false;
-  o.wall_distance_profile_points = 0;
   const AnalysisReport r = analyse(p, s, o);
   REQUIRE(r.windows.size() == 3);
   for (const PorosityWindow& w : r.windows) {
@@ -54,7 +53,6 @@ TEST_CASE("one window over the bed span equals the sum over the cells", "[unit]"
   const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 5, 200000);
   AnalysisOptions o;
   o.structure = false;
-  o.wall_distance_profile_points = 0;
   AnalysisReport r = analyse(p, s, o);
   s.analysis.window_count = 1;
   s.analysis.window_height = r.bed_z_max - r.bed_z_min;
@@ -76,7 +74,6 @@ TEST_CASE("surface profile is 1 at walls and integrates back to the bed's porosi
   const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 9, 200000);
   AnalysisOptions o;
   o.structure = false;
-  o.wall_distance_profile_points = 0;
   const AnalysisReport r = analyse(p, s, o);
   REQUIRE(r.profile.size() > 100);
   CHECK(r.profile.front().distance == 0.0);
@@ -114,7 +111,6 @@ TEST_CASE("cells no sphere fits into are flagged and left out of the bulk", "[un
   const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 13, 150000);
   AnalysisOptions o;
   o.structure = false;
-  o.wall_distance_profile_points = 0;
   const AnalysisReport r = analyse(p, s, o);
   int inaccessible = 0;
   double accessible_area = 0.0;
@@ -151,7 +147,6 @@ TEST_CASE("levelling: spheres above the lowest column top are excluded", "[unit]
   Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.045, 100000, 17, 200000);
   AnalysisOptions o;
   o.structure = false;
-  o.wall_distance_profile_points = 0;
   const AnalysisReport base = analyse(p, s, o);
   CHECK(base.level <= 0.045 + 1e-12);
   CHECK(base.level > 0.04);
@@ -210,40 +205,12 @@ TEST_CASE("report JSON keys and CSV headers", "[unit]") {
   CHECK(rdf_svg(r).find("polyline") != std::string::npos);
 }
 
-TEST_CASE("nearest-wall shell profile matches the surface profile when the outer wall is the only wall", "[physics]") {
-  Scene s = small_scene(0, 0, 0.0);
-  s.analysis.profile_bin = 1.5e-3 / 100;
-  const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 29, 200000);
-  AnalysisOptions o;
-  o.structure = false;
-  o.wall_distance_profile_points = 3'000'000;
-  const AnalysisReport r = analyse(p, s, o);
-  REQUIRE(r.wall_profile.size() > 10);
-  int compared = 0;
-  for (const porosity::WallDistanceBin& b : r.wall_profile) {
-    if (b.distance > 0.012) break;
-    // Area-weighted mean of the surface profile over the same shell.
-    double num = 0.0, den = 0.0;
-    for (const porosity::ProfilePoint& q : r.profile)
-      if (std::fabs(q.distance - b.distance) < 0.5 * r.wall_profile_bin) {
-        num += q.porosity * q.radius;
-        den += q.radius;
-      }
-    if (den == 0) continue;
-    INFO("distance " << b.distance << " shell " << b.porosity << " +- " << b.standard_error << " surface " << num / den);
-    CHECK(std::fabs(b.porosity - num / den) < 4 * b.standard_error + 2e-3);
-    ++compared;
-  }
-  CHECK(compared >= 5);
-}
-
 TEST_CASE("shell profile: exact shells add up to the bed's solid volume", "[physics]") {
   Scene s = small_scene(1, 0, 0.0);  // volume-less tube: the shells tile the cross-section exactly
   s.analysis.profile_bin = 0.5e-3;
   const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 31, 150000);
   AnalysisOptions o;
   o.structure = false;
-  o.wall_distance_profile_points = 0;
   o.shell_profile = true;
   o.window_profiles = true;
   const AnalysisReport r = analyse(p, s, o);
@@ -280,7 +247,6 @@ TEST_CASE("overlap volume: brute force over pairs, and its subtraction from the 
   }
   AnalysisOptions o;
   o.structure = false;
-  o.wall_distance_profile_points = 0;
   const AnalysisReport plain = analyse(p, s, o);
   double brute = 0.0;
   std::vector<double> in_window(plain.windows.size(), 0.0);

@@ -16,7 +16,6 @@ TEST_CASE("analysis report is identical for any thread count", "[regression]") {
   s.analysis.mc_points = 300'000;
   const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.045, 100000, 41, 100000);
   AnalysisOptions o;
-  o.wall_distance_profile_points = 200'000;
   const int before = omp_get_max_threads();
   std::string dumps[3];
   for (int t = 1; t <= 3; ++t) {
