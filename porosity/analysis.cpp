@@ -453,7 +453,7 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
   for (const std::string& m : rep.faults.messages(rep.spheres)) rep.warnings.push_back(m);
   cx.stage_done();
 
-  const porosity::BedLevel bed = porosity::level_bed(packing, cx.index, cx.R, column_width_diameters * rep.mean_diameter,
+  const porosity::BedLevel bed = porosity::level_bed(packing, cx.index, cx.walls, column_width_diameters * rep.mean_diameter,
                                                      rep.min_radius, rep.max_radius);
   level_and_span(rep, cx, bed);
   lay_out_cells_and_windows(rep, cx, bed);

@@ -43,7 +43,7 @@ class Patches {
 
 }  // namespace
 
-BedLevel level_bed(const Packing& packing, const CellIndex& index, double face_radius, double column_width,
+BedLevel level_bed(const Packing& packing, const CellIndex& index, const WallSet& walls, double column_width,
                    double min_radius, double max_radius) {
   const std::vector<RegionCell>& cells = index.cells();
   BedLevel out;
@@ -77,20 +77,26 @@ BedLevel level_bed(const Packing& packing, const CellIndex& index, double face_r
         if (in_slow_cell(index.locate(x0 + w * a / (samples - 1), y0 + w * b / (samples - 1)))) return true;
     return false;
   };
+  // A column fills like the bulk only if the large particles reach it: it holds one of the largest
+  // tenth (by number). The narrow inner end of a wedge, even in a cell that admits every size, holds
+  // only small ones. With one size every non-empty column qualifies.
+  std::vector<double> radii(packing.radii.data(), packing.radii.data() + packing.radii.size());
+  const auto q90 = radii.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(radii.size() - 1));
+  std::nth_element(radii.begin(), q90, radii.end());
+  const double large_radius = *q90;
 
   // Bed level over square columns on a grid centred on the axis.
-  const double R = face_radius;
+  const double R = walls.radius;
   const int n = std::max(1, static_cast<int>(std::floor(2 * R / w)));
   const double start = -0.5 * n * w;
   std::vector<double> column_top(static_cast<std::size_t>(n) * n, -INFINITY);
-  std::vector<char> usable(column_top.size(), 0);
+  std::vector<char> usable(column_top.size(), 0), holds_large(column_top.size(), 0);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       const double x0 = start + i * w, y0 = start + j * w;
       const double fx = std::max(std::fabs(x0), std::fabs(x0 + w)), fy = std::max(std::fabs(y0), std::fabs(y0 + w));
       usable[static_cast<std::size_t>(i) * n + j] = fx * fx + fy * fy <= R * R && !(any_slow && meets_slow_cell(x0, y0));
     }
-  const bool any_usable = std::find(usable.begin(), usable.end(), 1) != usable.end();
   double highest = -INFINITY;
   for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(packing.size()); ++k) {
     if (in_slow_cell(home[static_cast<std::size_t>(k)])) continue;
@@ -101,7 +107,10 @@ BedLevel level_bed(const Packing& packing, const CellIndex& index, double face_r
     if (i < 0 || j < 0 || i >= n || j >= n) continue;
     double& c = column_top[static_cast<std::size_t>(i) * n + j];
     c = std::max(c, t);
+    if (packing.radii[k] >= large_radius) holds_large[static_cast<std::size_t>(i) * n + j] = 1;
   }
+  for (std::size_t k = 0; k < usable.size(); ++k) usable[k] = usable[k] && holds_large[k];
+  const bool any_usable = std::find(usable.begin(), usable.end(), 1) != usable.end();
   out.level = INFINITY;
   for (std::size_t k = 0; k < column_top.size(); ++k)
     if ((usable[k] || !any_usable) && std::isfinite(column_top[k])) {

@@ -7,10 +7,12 @@
 // plates, tight annuli) receives only part of the stream and lags behind. The paper levelled "according
 // to the height of the lowest annular region" and dropped the innermost region where it "became too
 // small for the spheres to enter"; here every cell gets its own level:
-// - Bed level: square columns `column_width` wide over the cross-section, only those wholly inside the
-//   outer wall's face that meet no slow cell; a column's top is the highest sphere top (z + r) among
-//   the spheres centred in it; the level is the lowest non-empty top. With every cell a bulk cell this
-//   is the lowest column top over the whole cross-section.
+// - Bed level: square columns `column_width` wide over the cross-section; a column's top is the
+//   highest sphere top (z + r) among the spheres centred in it, and the level is the lowest top over
+//   the columns wholly inside the outer wall's face that meet no slow cell and hold one of the largest
+//   tenth of the particles (by number; the narrow inner end of a wedge admits only small ones even in
+//   a cell that admits all). With one particle size and no slow cell this is the lowest non-empty
+//   column top over the whole cross-section.
 // - Bulk cells: those whose max_radius reaches the largest particle radius (when no cell does, those
 //   with the largest max_radius). Slow cells: the other cells some particle fits into.
 // - Slow cell level: the cell cut into polar patches about `column_width` on a side (one ring when the
@@ -23,6 +25,7 @@
 
 #include "core/packing.hpp"
 #include "geometry/region_cells.hpp"
+#include "geometry/wall_set.hpp"
 #include "porosity/cell_index.hpp"
 
 namespace packbed::porosity {
@@ -43,8 +46,8 @@ struct BedLevel {
   std::vector<CellLevel> cells;         // one per region cell, in the index's order
 };
 
-// `face_radius`: outer wall face; `min_radius`, `max_radius`: of the packing's particles.
-BedLevel level_bed(const Packing& packing, const CellIndex& cells, double face_radius, double column_width,
+// `min_radius`, `max_radius`: of the packing's particles.
+BedLevel level_bed(const Packing& packing, const CellIndex& cells, const WallSet& walls, double column_width,
                    double min_radius, double max_radius);
 
 }  // namespace packbed::porosity
