@@ -12,7 +12,7 @@
 
 #include "app/commands.hpp"
 #include "app/compare_table.hpp"
-#include "app/overlay_plot.hpp"
+#include "report/svg_plot.hpp"
 #include "app/pack_run.hpp"
 #include "app/progress_bar.hpp"
 #include "app/sweep_grid.hpp"
@@ -85,7 +85,7 @@ std::string profiles_svg(const std::vector<PackRun>& runs) {
     }
     series.push_back(std::move(s));
   }
-  return overlay_plot_svg(series, {"Radial porosity profiles", "distance from outer wall [mm]", "porosity", 1e3,
+  return plot_svg(series, {"Radial porosity profiles", "distance from outer wall [mm]", "porosity", 1e3,
                                    0.0, 1.0});
 }
 

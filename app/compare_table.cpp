@@ -2,47 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <iomanip>
-#include <sstream>
 
 #include "app/pack_run.hpp"
+#include "report/table_format.hpp"
 
 namespace packbed {
 namespace {
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string fixed(double v, int digits) { return fmt(("%." + std::to_string(digits) + "f").c_str(), v); }
 
-std::string signed_fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%+.*f", digits, v);
-  return buf;
-}
+std::string signed_fixed(double v, int digits) { return fmt(("%+." + std::to_string(digits) + "f").c_str(), v); }
 
 // 994x, 12.5x, 0.00171x: three significant digits whatever the size.
-std::string speedup_text(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, v >= 100 ? "%.0fx" : "%.3gx", v);
-  return buf;
-}
-
-std::string exact(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-// CSV field: quoted when it holds a separator or a quote.
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
+std::string speedup_text(double v) { return fmt(v >= 100 ? "%.0fx" : "%.3gx", v); }
 
 const CompareCell* find_cell(const CompareEntry& e, const std::string& name) {
   for (const CompareCell& c : e.cells)
@@ -50,27 +22,9 @@ const CompareCell* find_cell(const CompareEntry& e, const std::string& name) {
   return nullptr;
 }
 
-// Width on a terminal: UTF-8 code points, so "±" does not break the alignment.
-std::size_t display_width(const std::string& s) {
-  std::size_t n = 0;
-  for (unsigned char c : s) n += (c & 0xC0) != 0x80;
-  return n;
-}
-
-std::string pad(const std::string& s, std::size_t width, bool right_align) {
-  const std::size_t n = display_width(s);
-  if (n >= width) return s;
-  return right_align ? std::string(width - n, ' ') + s : s + std::string(width - n, ' ');
-}
-
-// Rows of strings shared by the Markdown and the terminal table.
-struct TextTable {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-};
-
 TextTable summary_table(const CompareTable& t) {
   TextTable out;
+  out.first_column_left = true;
   out.header = {"method", "particles", "porosity", "error vs " + (t.reference.empty() ? std::string("ref") : t.reference),
                 "rel. error", "max cell error", "pack [s]", "analyse [s]", "speed-up"};
   for (const CompareRow& r : t.rows) {
@@ -91,6 +45,7 @@ TextTable summary_table(const CompareTable& t) {
 
 TextTable cell_table(const CompareTable& t) {
   TextTable out;
+  out.first_column_left = true;
   out.header = {"cell"};
   for (const CompareRow& r : t.rows)
     if (r.entry.ran) out.header.push_back(r.entry.method);
@@ -104,38 +59,6 @@ TextTable cell_table(const CompareTable& t) {
     out.rows.push_back(row);
   }
   return out;
-}
-
-void markdown(std::ostream& out, const TextTable& t) {
-  out << '|';
-  for (const std::string& h : t.header) out << ' ' << h << " |";
-  out << "\n|";
-  for (std::size_t k = 0; k < t.header.size(); ++k) out << (k == 0 ? " --- |" : " ---: |");
-  out << '\n';
-  for (const auto& row : t.rows) {
-    out << '|';
-    for (const std::string& c : row) out << ' ' << c << " |";
-    out << '\n';
-  }
-}
-
-void text(std::ostream& out, const TextTable& t) {
-  std::vector<std::size_t> width(t.header.size(), 0);
-  auto measure = [&](const std::vector<std::string>& row) {
-    for (std::size_t k = 0; k < row.size() && k < width.size(); ++k)
-      width[k] = std::max(width[k], display_width(row[k]));
-  };
-  measure(t.header);
-  for (const auto& row : t.rows) measure(row);
-  auto line = [&](const std::vector<std::string>& row) {
-    for (std::size_t k = 0; k < row.size(); ++k) out << (k ? "  " : "") << pad(row[k], width[k], k > 0);
-    out << '\n';
-  };
-  line(t.header);
-  std::size_t total = 0;
-  for (std::size_t w : width) total += w + 2;
-  out << std::string(total > 2 ? total - 2 : 0, '-') << '\n';
-  for (const auto& row : t.rows) line(row);
 }
 
 }  // namespace
@@ -217,7 +140,7 @@ void write_compare_csv(std::ostream& out, const CompareTable& t) {
 
 void write_compare_markdown(std::ostream& out, const CompareTable& t) {
   out << "## Methods compared (reference: " << (t.reference.empty() ? "none" : t.reference) << ")\n\n";
-  markdown(out, summary_table(t));
+  write_markdown(out, summary_table(t));
   out << "\nPorosity: mean ± sample std over the control windows. Error: method minus reference "
          "(bulk); max cell error: largest absolute per-cell difference. Speed-up: reference packing "
          "time over the method's.\n";
@@ -225,17 +148,17 @@ void write_compare_markdown(std::ostream& out, const CompareTable& t) {
     if (!r.entry.note.empty()) out << "\n- " << r.entry.method << ": " << r.entry.note << '\n';
   if (!t.cell_names.empty()) {
     out << "\n## Porosity per cell\n\n";
-    markdown(out, cell_table(t));
+    write_markdown(out, cell_table(t));
   }
 }
 
 void write_compare_text(std::ostream& out, const CompareTable& t) {
-  text(out, summary_table(t));
+  write_text(out, summary_table(t));
   for (const CompareRow& r : t.rows)
     if (!r.entry.note.empty()) out << "note: " << r.entry.method << ": " << r.entry.note << '\n';
   if (!t.cell_names.empty()) {
     out << '\n';
-    text(out, cell_table(t));
+    write_text(out, cell_table(t));
   }
 }
 

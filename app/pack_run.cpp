@@ -14,6 +14,7 @@
 #include "packers/dem/dem_packer.hpp"
 #include "packers/drop/drop_packer.hpp"
 #include "packers/rigid/rigid_packer.hpp"
+#include "report/analysis_report.hpp"
 
 namespace packbed {
 namespace {

@@ -2,30 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 
-#include "app/overlay_plot.hpp"
 #include "app/rank_correlation.hpp"
+#include "report/svg_plot.hpp"
+#include "report/table_format.hpp"
 #include "porosity/correlations.hpp"
 
 namespace packbed {
 namespace {
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-std::string exact(double v) { return std::isfinite(v) ? fmt("%.17g", v) : std::string(); }
-std::string exact(const std::optional<double>& v) { return v ? exact(*v) : std::string(); }
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 std::string design_of(const SweepRecord& r) {
   const std::size_t cut = r.key.rfind('_');
@@ -54,13 +39,8 @@ std::vector<const SweepRow*> ranked(const SweepTable& t) {
   return out;
 }
 
-struct Text {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-};
-
-Text ranked_text(const SweepTable& t) {
-  Text x;
+TextTable ranked_text(const SweepTable& t) {
+  TextTable x;
   x.header = {"rank", "method", "inserts", "plates", "D'/d", "porosity", "gain", "k gain", "Jeschar", "Sonntag",
               "De Klerk", "pack [s]"};
   for (const SweepRow* r : ranked(t)) {
@@ -73,44 +53,6 @@ Text ranked_text(const SweepTable& t) {
                       fmt("%.3f", c.jeschar), fmt("%.3f", c.sonntag), fmt("%.3f", c.de_klerk), fmt("%.2f", c.pack_s)});
   }
   return x;
-}
-
-std::size_t display_width(const std::string& s) {
-  std::size_t n = 0;
-  for (unsigned char c : s) n += (c & 0xC0) != 0x80;
-  return n;
-}
-
-void print_text(std::ostream& out, const Text& t) {
-  std::vector<std::size_t> w(t.header.size(), 0);
-  for (std::size_t k = 0; k < w.size(); ++k) w[k] = display_width(t.header[k]);
-  for (const auto& row : t.rows)
-    for (std::size_t k = 0; k < row.size() && k < w.size(); ++k) w[k] = std::max(w[k], display_width(row[k]));
-  auto line = [&](const std::vector<std::string>& row) {
-    for (std::size_t k = 0; k < row.size(); ++k) {
-      const std::size_t n = display_width(row[k]);
-      out << (k ? "  " : "") << std::string(w[k] > n ? w[k] - n : 0, ' ') << row[k];
-    }
-    out << '\n';
-  };
-  line(t.header);
-  std::size_t total = 0;
-  for (std::size_t v : w) total += v + 2;
-  out << std::string(total - 2, '-') << '\n';
-  for (const auto& row : t.rows) line(row);
-}
-
-void print_markdown(std::ostream& out, const Text& t) {
-  out << '|';
-  for (const std::string& h : t.header) out << ' ' << h << " |";
-  out << "\n|";
-  for (std::size_t k = 0; k < t.header.size(); ++k) out << " ---: |";
-  out << '\n';
-  for (const auto& row : t.rows) {
-    out << '|';
-    for (const std::string& c : row) out << ' ' << c << " |";
-    out << '\n';
-  }
 }
 
 std::string fidelity_line(const SweepFidelity& f) {
@@ -200,7 +142,7 @@ void write_sweep_csv(std::ostream& out, const SweepTable& t) {
 
 void write_sweep_markdown(std::ostream& out, const SweepTable& t) {
   out << "## Designs ranked by bulk porosity\n\n";
-  print_markdown(out, ranked_text(t));
+  write_markdown(out, ranked_text(t));
   out << "\nPorosity: mean ± sample std over the control windows. Gain: porosity minus that of the design "
          "without inserts (same plates, same method); k gain: Kozeny–Carman (Mehta–Hawley) permeability "
          "relative to that design. Correlations at D'/d (free-area mean over the accessible cells).\n";
@@ -213,7 +155,7 @@ void write_sweep_markdown(std::ostream& out, const SweepTable& t) {
 }
 
 void write_sweep_text(std::ostream& out, const SweepTable& t) {
-  print_text(out, ranked_text(t));
+  write_text(out, ranked_text(t));
   if (t.fidelity) out << fidelity_line(*t.fidelity) << '\n';
   for (const std::string& line : notes(t)) out << line << '\n';
 }
@@ -253,7 +195,7 @@ std::string sweep_svg(const SweepTable& t) {
     series.push_back(s);
     series.push_back(k);
   }
-  return overlay_plot_svg(series, {"Bulk porosity against D'/d", "D'/d", "porosity", 1.0, std::nullopt, std::nullopt});
+  return plot_svg(series, {"Bulk porosity against D'/d", "D'/d", "porosity", 1.0, std::nullopt, std::nullopt});
 }
 
 nlohmann::json sweep_json(const SweepTable& t) {

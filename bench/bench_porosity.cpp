@@ -1,14 +1,21 @@
-// Porosity layer benchmark: 40,000 spheres in the paper's 120 mm cylinder (random sequential addition,
-// non-overlapping), full exact report (5 windows, all cells, 400-point profile), structure, and
-// Monte Carlo with 10^7 points. Prints wall times; figures go to bench/README.md ("## porosity").
+// Porosity layer benchmark. Figures go to bench/README.md ("## porosity").
+// 1. A poured bed: the paper's system b (3 inserts, 40,000 polydisperse spheres) packed by drop; the
+//    report stage by stage (tables only; + profile, the default report without structure; +
+//    structure; + Laguerre), best of 3.
+// 2. 40,000 spheres by random sequential addition in the 120 mm cylinder (with and without walls):
+//    the same stages, and Monte Carlo with 10^7 points.
+// 3. Scaling: a jittered lattice of 2e4, 1e5 and 1e6 spheres in a tall 120 mm column, each stage.
 #include <omp.h>
 
 #include <chrono>
 #include <ctime>
 #include <cstdio>
+#include <string>
 #include <vector>
 
+#include "core/presets.hpp"
 #include "core/rng.hpp"
+#include "core/size_distribution.hpp"
 #include "core/scene.hpp"
 #include "core/scene_resolve.hpp"
 #include "geometry/cell_grid.hpp"
@@ -18,6 +25,7 @@
 #include "porosity/cell_index.hpp"
 #include "porosity/monte_carlo.hpp"
 #include "porosity/sphere_locator.hpp"
+#include "packers/drop/drop_packer.hpp"
 
 using namespace packbed;
 
@@ -85,6 +93,88 @@ Packing rsa(const Scene& scene, int count, std::uint64_t seed) {
   return pk;
 }
 
+// Best-of-3 wall time of one analysis; `cpu`: the CPU time (all threads) of that run.
+double timed(const Packing& p, const Scene& scene, const AnalysisOptions& o, AnalysisReport& r, int repeats, double* cpu = nullptr) {
+  double best = 1e9;
+  for (int k = 0; k < repeats; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
+    r = analyse(p, scene, o);
+    const double wall = seconds_since(t0);
+    if (wall < best && cpu) *cpu = cpu_seconds() - c0;
+    best = std::min(best, wall);
+  }
+  return best;
+}
+
+// The stages in the order a caller adds them: tables only, + profile (the full report without
+// structure and Laguerre), + structure, + Laguerre.
+void stages(const Packing& p, const Scene& scene, int repeats) {
+  AnalysisReport r;
+  AnalysisOptions o = table_analysis();
+  double tables_cpu = 0.0, report_cpu = 0.0;
+  const double tables = timed(p, scene, o, r, repeats, &tables_cpu);
+  o.profile = true;
+  const double report = timed(p, scene, o, r, repeats, &report_cpu);
+  std::printf("  tables only (sweep, calibrate): %.3f s (CPU %.3f s); + profile (report without structure): %.3f s "
+              "(CPU %.3f s)  bulk %.4f +- %.4f, %zu cells, %zu-point profile, level %.1f mm\n",
+              tables, tables_cpu, report, report_cpu, r.bulk_mean, r.bulk_std, r.cells.size(), r.profile.size(), r.level * 1e3);
+  o.structure = true;
+  const double structure = timed(p, scene, o, r, repeats);
+  std::printf("  + structure (RDF, q4/q6, coordination): %.3f s  q6 %.3f crystal %.3f\n", structure,
+              r.structure->q6_mean, r.structure->crystal_fraction);
+  o.laguerre = true;
+  const double laguerre = timed(p, scene, o, r, 1);
+  std::printf("  + Laguerre tessellation (the default report): %.3f s  local packing fraction %.4f (interior %.4f), "
+              "%lld of %lld cells clipped\n",
+              laguerre, r.structure->local_packing_fraction_mean, r.structure->local_packing_fraction_interior_mean,
+              static_cast<long long>(r.structure->laguerre_clipped), static_cast<long long>(r.structure->laguerre_cells));
+}
+
+void poured_bed(int threads) {
+  omp_set_num_threads(threads);
+  const Scene scene = resolve(preset_scene("b", 3, std::nullopt));
+  const auto t0 = std::chrono::steady_clock::now();
+  const DropResult bed = drop_pack(scene, draw_radii(scene));
+  std::printf("system b, 3 inserts: %zu spheres packed by drop in %.2f s, %d threads\n", bed.packing.size(),
+              seconds_since(t0), threads);
+  stages(bed.packing, scene, 3);
+}
+
+// A simple-cubic lattice 4 mm apart with every 3 mm sphere displaced by up to 0.45 mm along each
+// axis: no overlaps, and random enough that the tessellation meets no degenerate (cospherical) points.
+Packing lattice(int count, double R) {
+  const double a = 4e-3, r = 1.5e-3, jitter = 0.45e-3;
+  Rng rng(5);
+  Packing pk;
+  pk.centres.resize(3, count);
+  pk.radii = Eigen::VectorXd::Constant(count, r);
+  const int across = static_cast<int>(2 * (R - a / 2) / a);
+  int placed = 0;
+  for (int layer = 0; placed < count; ++layer)
+    for (int i = 0; i <= across && placed < count; ++i)
+      for (int j = 0; j <= across && placed < count; ++j) {
+        const double x = -R + a / 2 + i * a + rng.uniform(-jitter, jitter);
+        const double y = -R + a / 2 + j * a + rng.uniform(-jitter, jitter);
+        if (std::hypot(x, y) > R - r) continue;
+        pk.centres.col(placed++) = Vec3(x, y, a / 2 + layer * a + rng.uniform(-jitter, jitter));
+      }
+  return pk;
+}
+
+void scaling(int threads) {
+  omp_set_num_threads(threads);
+  std::printf("scaling: jittered lattice in a 120 mm column, %d threads\n", threads);
+  // 1e6 spheres stand 5.6 m high.
+  for (int count : {20000, 100000, 1000000}) {
+    Scene scene = bench_scene(0, 0, 0.0);
+    scene.container.height = 6.0;
+    const Packing p = lattice(count, outer_face_radius(scene));
+    std::printf(" %d spheres:\n", count);
+    stages(p, scene, 1);
+  }
+}
+
 void run(const char* label, Scene scene, int threads) {
   omp_set_num_threads(threads);
   const auto t_gen = std::chrono::steady_clock::now();
@@ -93,35 +183,9 @@ void run(const char* label, Scene scene, int threads) {
   scene.analysis.window_count = 5;
   scene.analysis.window_height = 0.03;
   scene.analysis.profile_bin = outer_face_radius(scene) / 400;
-  AnalysisOptions o;  // the full report without structure and Laguerre: porosity, cells, profile
-  o.structure = false;
-  o.laguerre = false;
+  stages(p, scene, 3);
   AnalysisReport r;
-  double best = 1e9, best_cpu = 1e9;
-  for (int rep = 0; rep < 3; ++rep) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = cpu_seconds();
-    r = analyse(p, scene, o);
-    best = std::min(best, seconds_since(t0));
-    best_cpu = std::min(best_cpu, cpu_seconds() - c0);
-  }
-  std::printf("  exact report (5 windows, %zu cells, %zu-point profile), %d threads: %.3f s wall (best of 3), %.3f s CPU  bulk %.4f +- %.4f level %.1f mm\n",
-              r.cells.size(), r.profile.size(), threads, best, best_cpu, r.bulk_mean, r.bulk_std, r.level * 1e3);
-  auto t1 = std::chrono::steady_clock::now();
   r = analyse(p, scene, table_analysis());
-  std::printf("  tables only (sweep, calibrate: no profile): %.3f s\n", seconds_since(t1));
-  o.structure = true;
-  o.laguerre = false;
-  t1 = std::chrono::steady_clock::now();
-  r = analyse(p, scene, o);
-  std::printf("  + structure (RDF, q4/q6, coordination): %.3f s  q6 %.3f crystal %.3f\n", seconds_since(t1),
-              r.structure->q6_mean, r.structure->crystal_fraction);
-  o.laguerre = true;
-  t1 = std::chrono::steady_clock::now();
-  r = analyse(p, scene, o);
-  std::printf("  + Laguerre tessellation: %.3f s  local packing fraction %.4f (interior %.4f), %lld of %lld cells clipped\n",
-              seconds_since(t1), r.structure->local_packing_fraction_mean, r.structure->local_packing_fraction_interior_mean,
-              static_cast<long long>(r.structure->laguerre_clipped), static_cast<long long>(r.structure->laguerre_cells));
   // Monte Carlo: 10^7 points in one 30 mm window.
   std::vector<std::int32_t> all;
   const porosity::SphereLocator locator(p, all);
@@ -145,8 +209,12 @@ void run(const char* label, Scene scene, int threads) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const bool with_scaling = argc > 1 && std::string(argv[1]) == "--scaling";
+  poured_bed(1);
+  poured_bed(2);
   run("120 mm, no inserts", bench_scene(0, 0, 0.0), 2);
   run("120 mm, 3 tubes x 8 plates, 1 mm walls", bench_scene(3, 8, 1e-3), 2);
+  if (with_scaling) scaling(2);
   return 0;
 }

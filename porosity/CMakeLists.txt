@@ -3,5 +3,3 @@ add_library(packbed_porosity ${PACKBED_POROSITY_SOURCES})
 add_library(packbed::porosity ALIAS packbed_porosity)
 target_link_libraries(packbed_porosity PUBLIC packbed::geometry
   PRIVATE OpenMP::OpenMP_CXX CGAL::CGAL packbed_warnings)
-# nlohmann_json appears in the public analysis header (to_json).
-target_link_libraries(packbed_porosity PUBLIC nlohmann_json::nlohmann_json)

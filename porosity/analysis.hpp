@@ -22,11 +22,8 @@
 //   when the selected bulk value is one of them the analysis is an InputError on "packing".
 #include <cstdint>
 #include <optional>
-#include <ostream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/packing.hpp"
 #include "core/progress.hpp"
@@ -131,16 +128,5 @@ struct AnalysisReport {
 
 AnalysisReport analyse(const Packing& packing, const Scene& scene);
 AnalysisReport analyse(const Packing& packing, const Scene& scene, const AnalysisOptions& options);
-
-// The "porosity", "structure", "correlations" and "permeability" objects of report.json.
-nlohmann::json to_json(const AnalysisReport& report);
-
-void write_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity
-void write_rdf_csv(std::ostream& out, const AnalysisReport& report);      // r_m,g
-void write_shell_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity
-// distance_m,window_1,...,window_n (surface method per control window)
-void write_window_profiles_csv(std::ostream& out, const AnalysisReport& report);
-std::string profile_svg(const AnalysisReport& report);
-std::string rdf_svg(const AnalysisReport& report);
 
 }  // namespace packbed

@@ -34,9 +34,20 @@ double arc_integral(double rho, double c, const Vec3& centre, double r, double a
 
 // Spheres (of `ids`, or all when empty) that reach into z_min..z_max, sorted by distance of their
 // centre from the axis, so each radius visits only those that can reach it; and their largest radius.
+// What a radius needs of a sphere is stored beside its distance: the visits run through memory in
+// order instead of jumping through the packing (a million spheres do not fit in a cache).
+struct AxisSphere {
+  double c, z, r;
+  std::int32_t id;
+  bool operator<(const AxisSphere& o) const { return c < o.c || (c == o.c && id < o.id); }
+};
 struct AxisSortedSpheres {
-  std::vector<std::pair<double, std::int32_t>> by_c;
+  std::vector<AxisSphere> by_c;
   double r_max = 0.0;
+  // The first sphere with c >= v.
+  std::vector<AxisSphere>::const_iterator from(double v) const {
+    return std::lower_bound(by_c.begin(), by_c.end(), v, [](const AxisSphere& a, double x) { return a.c < x; });
+  }
 };
 
 AxisSortedSpheres spheres_by_axis_distance(const Packing& packing, const std::vector<std::int32_t>& ids,
@@ -45,7 +56,7 @@ AxisSortedSpheres spheres_by_axis_distance(const Packing& packing, const std::ve
   const auto consider = [&](std::int32_t i) {
     const double z = packing.centres(2, i), r = packing.radii[i];
     if (z + r <= z_min || z - r >= z_max) return;
-    out.by_c.push_back({std::hypot(packing.centres(0, i), packing.centres(1, i)), i});
+    out.by_c.push_back({std::hypot(packing.centres(0, i), packing.centres(1, i)), z, r, i});
     out.r_max = std::max(out.r_max, r);
   };
   if (ids.empty())
@@ -129,12 +140,10 @@ std::vector<ProfilePoint> surface_profile(const Packing& packing, const std::vec
       p.porosity = std::nan("");  // inside wall material: dropped below
       continue;
     }
-    auto it = std::lower_bound(by_c.begin(), by_c.end(), std::make_pair(p.radius - r_max, std::int32_t(-1)));
     double solid = 0.0;
-    for (; it != by_c.end() && it->first < p.radius + r_max; ++it) {
-      const std::int32_t i = it->second;
-      solid += sphere_area_on_cylinder(packing.centres.col(i), packing.radii[i], p.radius, z_min, z_max);
-    }
+    // The area depends on the centre only through its distance c from the axis and its height.
+    for (auto it = sorted.from(p.radius - r_max); it != by_c.end() && it->c < p.radius + r_max; ++it)
+      solid += sphere_area_on_cylinder(Vec3(it->c, 0.0, it->z), it->r, p.radius, z_min, z_max);
     const double free_area = 2 * M_PI * p.radius * (z_max - z_min) * free_fraction;
     p.porosity = 1.0 - solid / free_area;
   }
@@ -175,10 +184,9 @@ std::vector<ProfilePoint> shell_profile(const Packing& packing, const std::vecto
       continue;
     }
     const Region region{z_min, z_max, shell};
-    auto it = std::lower_bound(by_c.begin(), by_c.end(), std::make_pair(rho1 - r_max, std::int32_t(-1)));
     double solid = 0.0;
-    for (; it != by_c.end() && it->first < rho2 + r_max; ++it)
-      solid += sphere_volume_in(region, packing.centres.col(it->second), packing.radii[it->second]);
+    for (auto it = sorted.from(rho1 - r_max); it != by_c.end() && it->c < rho2 + r_max; ++it)
+      solid += sphere_volume_in(region, packing.centres.col(it->id), it->r);
     out.porosity = 1.0 - solid / free_volume;
   }
   points.erase(std::remove_if(points.begin(), points.end(), [](const ProfilePoint& p) { return std::isnan(p.porosity); }),

@@ -9,7 +9,7 @@ function(packbed_add_test_suite name)
   catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(suite core geometry porosity drop dem rigid app)
+foreach(suite core geometry porosity report drop dem rigid app)
   file(GLOB has_sources ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
   if(has_sources)
     add_subdirectory(${suite})

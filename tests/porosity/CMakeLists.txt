@@ -1,1 +1,2 @@
-packbed_add_test_suite(tests_porosity packbed::porosity OpenMP::OpenMP_CXX)
+# The determinism test compares whole reports through report/analysis_report (to_json).
+packbed_add_test_suite(tests_porosity packbed::porosity packbed::report OpenMP::OpenMP_CXX)

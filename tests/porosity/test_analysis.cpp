@@ -8,6 +8,7 @@
 #include "core/input_error.hpp"
 #include "porosity/analysis.hpp"
 #include "porosity/region.hpp"
+#include "report/analysis_report.hpp"
 #include "porosity_fixtures.hpp"
 
 using namespace packbed;
@@ -174,35 +175,6 @@ TEST_CASE("a bed too short for the windows is an input error on analysis.window_
   } catch (const InputError& e) {
     CHECK(e.key() == "analysis.window_height");
   }
-}
-
-TEST_CASE("report JSON keys and CSV headers", "[unit]") {
-  Scene s = small_scene(1, 2, 0.0);
-  const Packing p = porosity_fixtures::rsa_packing(s, 1.5e-3, 0.05, 100000, 23, 100000);
-  const AnalysisReport r = analyse(p, s);
-  const nlohmann::json j = to_json(r);
-  CHECK(j["porosity"]["bulk"]["mean"].get<double>() == r.bulk_mean);
-  CHECK(j["porosity"]["bulk"].contains("std"));
-  CHECK(j["porosity"]["windows"].size() == 3);
-  for (const char* key : {"z_min", "z_max", "porosity"}) CHECK(j["porosity"]["windows"][0].contains(key));
-  CHECK(j["porosity"]["level"].get<double>() == r.level);
-  for (const char* key : {"name", "r_min", "r_max", "theta_min", "theta_max", "z_min", "z_max", "porosity", "accessible"})
-    CHECK(j["porosity"]["cells"][0].contains(key));
-  CHECK(j["porosity"]["overlap"].contains("total_volume"));
-  CHECK(j.contains("structure"));
-  REQUIRE(j["structure"].contains("laguerre"));
-  const double phi = j["structure"]["laguerre"]["local_packing_fraction_mean"].get<double>();
-  CHECK(phi > 0.1);
-  CHECK(phi < M_PI / (3 * std::sqrt(2.0)));
-  CHECK(j.contains("correlations"));
-  CHECK(j.contains("permeability"));
-  std::ostringstream a, b;
-  write_profile_csv(a, r);
-  write_rdf_csv(b, r);
-  CHECK(a.str().rfind("distance_m,porosity\n", 0) == 0);
-  CHECK(b.str().rfind("r_m,g\n", 0) == 0);
-  CHECK(profile_svg(r).find("<svg") == 0);
-  CHECK(rdf_svg(r).find("polyline") != std::string::npos);
 }
 
 TEST_CASE("shell profile: exact shells add up to the bed's solid volume", "[physics]") {

@@ -9,6 +9,7 @@
 #include "geometry/cell_grid.hpp"
 #include "geometry/wall_set.hpp"
 #include "porosity/analysis.hpp"
+#include "report/analysis_report.hpp"
 #include "porosity_fixtures.hpp"
 
 using namespace packbed;

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include "porosity/analysis.hpp"
+#include "report/analysis_report.hpp"
 #include "porosity_fixtures.hpp"
 
 using namespace packbed;

@@ -1,4 +1,4 @@
-#include "app/overlay_plot.hpp"
+#include "report/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -35,8 +35,10 @@ const char* colour(std::size_t k) {
 
 }  // namespace
 
-std::string overlay_plot_svg(const std::vector<PlotSeries>& series, const OverlayPlotSpec& spec) {
-  const double W = 720, H = 440, left = 70, right = 170, top = 40, bottom = 55;
+std::string plot_svg(const std::vector<PlotSeries>& series, const PlotSpec& spec) {
+  bool legend = false;
+  for (const PlotSeries& s : series) legend = legend || !s.label.empty();
+  const double W = legend ? 720 : 640, H = 440, left = 70, right = legend ? 170 : 20, top = 40, bottom = 55;
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const PlotSeries& s : series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -48,15 +50,12 @@ std::string overlay_plot_svg(const std::vector<PlotSeries>& series, const Overla
     }
   if (!(x1 >= x0)) x0 = 0, x1 = 1;
   if (!(y1 >= y0)) y0 = 0, y1 = 1;
-  if (spec.y_min) y0 = *spec.y_min;
-  if (spec.y_max) y1 = *spec.y_max;
   if (x1 <= x0) x0 -= 0.5, x1 += 0.5;
   if (y1 <= y0) y0 -= 0.01, y1 += 0.01;
-  if (!spec.y_min && !spec.y_max) {
-    const double pad = 0.05 * (y1 - y0);
-    y0 -= pad;
-    y1 += pad;
-  }
+  const double pad = 0.05 * (y1 - y0);
+  y0 = spec.y_min ? *spec.y_min : y0 - pad;
+  y1 = spec.y_max ? *spec.y_max : y1 + pad;
+  if (y1 <= y0) y1 = y0 + 1;
   auto px = [&](double v) { return left + (v - x0) / (x1 - x0) * (W - left - right); };
   auto py = [&](double v) { return H - bottom - (v - y0) / (y1 - y0) * (H - top - bottom); };
   std::ostringstream s;
@@ -100,7 +99,7 @@ std::string overlay_plot_svg(const std::vector<PlotSeries>& series, const Overla
             << "\" r=\"3.5\" fill=\"" << colour(k) << "\"/>\n";
   }
   s << "</g>\n";
-  for (std::size_t k = 0; k < series.size(); ++k) {
+  for (std::size_t k = 0; legend && k < series.size(); ++k) {
     const double ly = top + 14 + 18 * static_cast<double>(k), lx = W - right + 12;
     s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 22 << "\" y2=\"" << ly << "\" stroke=\""
       << colour(k) << "\" stroke-width=\"2\"" << (series[k].dashed ? " stroke-dasharray=\"6 4\"" : "")

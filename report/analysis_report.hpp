@@ -1,0 +1,24 @@
+#pragma once
+// The analysis report as files: the report.json objects and the profile and g(r) tables and plots.
+// The porosity layer returns plain data (porosity/analysis.hpp); this is how it is written.
+#include <ostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "porosity/analysis.hpp"
+
+namespace packbed {
+
+// The "porosity", "structure", "correlations" and "permeability" objects of report.json.
+nlohmann::json to_json(const AnalysisReport& report);
+
+void write_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity
+void write_rdf_csv(std::ostream& out, const AnalysisReport& report);      // r_m,g
+void write_shell_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity
+// distance_m,window_1,...,window_n (surface method per control window)
+void write_window_profiles_csv(std::ostream& out, const AnalysisReport& report);
+std::string profile_svg(const AnalysisReport& report);
+std::string rdf_svg(const AnalysisReport& report);
+
+}  // namespace packbed

@@ -1,0 +1,1 @@
+packbed_add_test_suite(tests_report packbed::report)
