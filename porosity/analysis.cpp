@@ -446,8 +446,7 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
   std::vector<std::int32_t> in_container;
   for (std::int32_t i = 0; i < static_cast<std::int32_t>(packing.size()); ++i)
     if (porosity::centre_in_container(cx.walls, packing.centres.col(i))) in_container.push_back(i);
-  const std::vector<porosity::Overlap> all_overlaps = porosity::find_overlaps(
-      packing, in_container, rep.max_radius, Vec3(-cx.R, -cx.R, 0), Vec3(cx.R, cx.R, scene.container.height));
+  const std::vector<porosity::Overlap> all_overlaps = porosity::find_overlaps(packing, in_container, rep.max_radius);
   rep.faults = porosity::find_faults(packing, cx.walls, all_overlaps);
   for (const std::string& m : rep.faults.messages(rep.spheres)) rep.warnings.push_back(m);
   cx.stage_done();

@@ -1,19 +1,22 @@
 #include "porosity/overlaps.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "geometry/cell_grid.hpp"
 #include "porosity/region.hpp"
 
 namespace packbed::porosity {
 
-std::vector<Overlap> find_overlaps(const Packing& p, const std::vector<std::int32_t>& ids, double max_radius,
-                                   const Vec3& box_lo, const Vec3& box_hi) {
+std::vector<Overlap> find_overlaps(const Packing& p, const std::vector<std::int32_t>& ids, double max_radius) {
   std::vector<Overlap> out;
   if (ids.empty()) return out;
-  // A grid over the container, not over the centres' bounding box: one stray sphere far away would
-  // blow the grid up.
-  CellGrid grid(box_lo, box_hi, 2 * max_radius);
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (std::int32_t i : ids) {
+    lo = lo.cwiseMin(p.centres.col(i));
+    hi = hi.cwiseMax(p.centres.col(i));
+  }
+  CellGrid grid(lo, hi + Vec3::Constant(1e-12), 2 * max_radius);
   for (std::int32_t i : ids) grid.insert(i, p.centres.col(i));
   for (std::int32_t i : ids) {
     const Vec3 xi = p.centres.col(i);

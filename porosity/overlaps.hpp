@@ -18,9 +18,8 @@ struct Overlap {
   double relative = 0.0; // depth over the smaller diameter
 };
 
-// Every overlapping pair among `ids`, whose centres should lie in the box [box_lo, box_hi] (the
-// container): the search grid covers that box, so centres far outside it would crowd its boundary cells.
-std::vector<Overlap> find_overlaps(const Packing& packing, const std::vector<std::int32_t>& ids, double max_radius,
-                                   const Vec3& box_lo, const Vec3& box_hi);
+// Every overlapping pair among `ids`. The search grid spans the ids' bounding box, so the caller
+// passes only centres inside the container: one stray sphere far away would blow the grid up.
+std::vector<Overlap> find_overlaps(const Packing& packing, const std::vector<std::int32_t>& ids, double max_radius);
 
 }  // namespace packbed::porosity
