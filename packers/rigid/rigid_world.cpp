@@ -162,19 +162,25 @@ void World::find_contacts() {
     Contact c;
     c.a = a;
     c.b = b;
+    c.b_moves = wb > 0;
     c.n = n;
     c.gap = gap;
-    const double wa = inv_mass_[a];
     c.lever_a = b >= 0 ? r_[a] + 0.5 * gap : r_[a];
     c.lever_b = b >= 0 ? r_[b] + 0.5 * gap : 0.0;
-    c.mass_n = 1.0 / (wa + wb);
-    c.mass_t = 1.0 / (tangential_compliance(wa, c.lever_a, r_[a]) +
+    c.inv_mass_a = inv_mass_[a];
+    c.inv_mass_b = wb;
+    c.spin_a = c.inv_mass_a * c.lever_a / (0.4 * r_[a] * r_[a]);
+    c.spin_b = b >= 0 ? wb * c.lever_b / (0.4 * r_[b] * r_[b]) : 0.0;
+    c.mass_n = 1.0 / (c.inv_mass_a + wb);
+    c.mass_t = 1.0 / (tangential_compliance(c.inv_mass_a, c.lever_a, r_[a]) +
                       (b >= 0 ? tangential_compliance(wb, c.lever_b, r_[b]) : 0.0));
     c.mu = mu;
-    c.e = e;
+    c.approach = contact_velocity(c).dot(n);
+    // An impact that closes the gap within the step bounces with -e u_n; anything slower may close
+    // the open gap but not push in.
+    c.impact = c.approach < -settings_.bounce_threshold && c.approach * dt + gap < 0;
+    c.target = c.impact ? -e * c.approach : -std::max(gap, 0.0) / dt;
     contacts_.push_back(c);
-    Contact& back = contacts_.back();
-    back.approach = contact_velocity(back).dot(n);
   };
   for (int a = 0; a < size(); ++a) {
     if (!awake_[a]) continue;
@@ -205,38 +211,28 @@ void World::find_contacts() {
 
 Vec3 World::contact_velocity(const Contact& c) const {
   Vec3 u = v_[c.a] - c.lever_a * w_[c.a].cross(c.n);
-  if (c.b >= 0 && awake_[c.b]) u -= v_[c.b] + c.lever_b * w_[c.b].cross(c.n);
+  if (c.b_moves) u -= v_[c.b] + c.lever_b * w_[c.b].cross(c.n);
   return u;
 }
 
 void World::apply(const Contact& c, const Vec3& impulse) {
   const Vec3 spin = c.n.cross(impulse);
-  const double wa = inv_mass_[c.a];
-  v_[c.a] += wa * impulse;
-  w_[c.a] -= (wa * c.lever_a / (0.4 * r_[c.a] * r_[c.a])) * spin;
-  if (c.b >= 0 && awake_[c.b]) {
-    const double wb = inv_mass_[c.b];
-    v_[c.b] -= wb * impulse;
-    w_[c.b] -= (wb * c.lever_b / (0.4 * r_[c.b] * r_[c.b])) * spin;
+  v_[c.a] += c.inv_mass_a * impulse;
+  w_[c.a] -= c.spin_a * spin;
+  if (c.b_moves) {
+    v_[c.b] -= c.inv_mass_b * impulse;
+    w_[c.b] -= c.spin_b * spin;
   }
-}
-
-// Target normal velocity: an impact that closes the gap within the step bounces with -e u_n;
-// anything slower may close the open gap but not push in.
-static double target_normal_velocity(double approach, double gap, double e, double dt, double threshold) {
-  if (approach < -threshold && approach * dt + gap < 0) return -e * approach;
-  return -std::max(gap, 0.0) / dt;
 }
 
 // The previous step's impulses of the same (a, b) contact, found in the CSR of last step's
 // contacts by a; impacts start cold (their impulse does not repeat).
 void World::warm_start() {
   for (Contact& c : contacts_) {
-    if (c.a + 1 >= static_cast<int>(prev_start_.size())) continue;
+    if (c.impact || c.a + 1 >= static_cast<int>(prev_start_.size())) continue;
     for (std::int32_t k = prev_start_[c.a]; k < prev_start_[c.a + 1]; ++k) {
       const Contact& p = prev_[k];
       if (p.b != c.b) continue;
-      if (target_normal_velocity(c.approach, c.gap, c.e, settings_.dt, settings_.bounce_threshold) > 0) break;
       c.lambda_n = p.lambda_n;
       Vec3 t = p.lambda_t - p.lambda_t.dot(c.n) * c.n;
       const double limit = c.mu * c.lambda_n, norm = t.norm();
@@ -248,24 +244,23 @@ void World::warm_start() {
   }
 }
 
+// One projected Gauss–Seidel pass: per contact the normal impulse that reaches the target normal
+// velocity (never pulling), then the tangential one that stops the slip, within mu times the normal
+// one. A normal impulse does not change the tangential velocity of sphere surfaces, so both come
+// from one evaluation of the contact velocity and are applied together.
 bool World::sweep(double tolerance) {
-  const double dt = settings_.dt, threshold = settings_.bounce_threshold;
   double largest = 0.0;
   for (Contact& c : contacts_) {
-    Vec3 u = contact_velocity(c);
+    const Vec3 u = contact_velocity(c);
     const double un = u.dot(c.n);
-    const double target = target_normal_velocity(c.approach, c.gap, c.e, dt, threshold);
-    const double lambda_n = std::max(0.0, c.lambda_n + c.mass_n * (target - un));
-    const double dn = lambda_n - c.lambda_n;
-    if (dn != 0.0) apply(c, dn * c.n);
-    c.lambda_n = lambda_n;
-    // A normal impulse does not change the tangential velocity of sphere surfaces.
-    const Vec3 ut = u - un * c.n;
-    Vec3 lambda_t = c.lambda_t - c.mass_t * ut;
+    const double lambda_n = std::max(0.0, c.lambda_n + c.mass_n * (c.target - un));
+    Vec3 lambda_t = c.lambda_t - c.mass_t * (u - un * c.n);
     const double limit = c.mu * lambda_n, norm = lambda_t.norm();
     if (norm > limit) lambda_t *= norm > 0 ? limit / norm : 0.0;
+    const double dn = lambda_n - c.lambda_n;
     const Vec3 dt_impulse = lambda_t - c.lambda_t;
-    apply(c, dt_impulse);
+    apply(c, dn * c.n + dt_impulse);
+    c.lambda_n = lambda_n;
     c.lambda_t = lambda_t;
     largest = std::max({largest, std::abs(dn), dt_impulse.norm()});
   }

@@ -94,14 +94,19 @@ class World {
   struct Contact {
     int a = 0;
     int b = 0;              // sphere index, or -1 - wall index
+    bool b_moves = false;   // b is an awake sphere
+    bool impact = false;    // bounces this step (target from the restitution)
     Vec3 n = Vec3::Zero();  // from b to a
     double gap = 0.0;       // at the start of the step
     // Lever arms from the centres to the contact point, l_a + l_b = |x_a - x_b| (the point halfway
     // across the gap), so a pair's impulses conserve angular momentum exactly.
     double lever_a = 0.0, lever_b = 0.0;
+    double inv_mass_a = 0.0, inv_mass_b = 0.0;  // 0 for an obstacle
+    double spin_a = 0.0, spin_b = 0.0;  // spin change per unit of n x impulse: w l / (0.4 r²)
     double mass_n = 0.0;    // 1 / (w_a + w_b): normal effective mass
     double mass_t = 0.0;    // tangential effective mass, the spheres' rolling included
-    double mu = 0.0, e = 0.0;
+    double mu = 0.0;
+    double target = 0.0;    // normal velocity the solve aims at (at least)
     double approach = 0.0;  // normal velocity before the solve (gravity included)
     double lambda_n = 0.0;  // accumulated impulses this step
     Vec3 lambda_t = Vec3::Zero();
@@ -112,7 +117,6 @@ class World {
   void find_contacts();
   void warm_start();
   bool sweep(double tolerance);  // one Gauss–Seidel sweep; true when no impulse changed by > tolerance
-  void bounce();
   void apply(const Contact& c, const Vec3& impulse);
   Vec3 contact_velocity(const Contact& c) const;  // u = relative velocity of a's surface point
   void project_overlaps(int sweeps, double tolerance);
