@@ -25,6 +25,7 @@ void add_analyse_command(CLI::App& app) {
   cmd->callback([options] {
     PackRun run;
     run.scene = load_scene(options->scene);
+    if (!options->out.empty()) check_output_dir(options->out, "analyse");
     run.method = "input";
     run.packing = read_packing(options->file);
     if (run.packing.size() == 0) throw InputError(options->file, "no particles in the file");
@@ -34,7 +35,7 @@ void add_analyse_command(CLI::App& app) {
     run.method_report = {{"file", options->file}};
     print_summary(std::cout, run);
     if (!options->out.empty()) {
-      OutputDir out(options->out);
+      OutputDir out(options->out, "analyse");
       write_analysis_files(out, run);
       out.commit();
     }

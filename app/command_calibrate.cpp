@@ -51,7 +51,8 @@ void run_calibrate(const CalibrateOptions& o) {
   if (o.max_runs < 2) throw InputError("--max-runs", "must be at least 2 (the two bracket ends)");
   const auto [lo, hi] = parse_bracket(o.bracket);
   const Scene base = load_scene(o.scene);
-  for (const std::string& w : base.warnings) std::cerr << "packbed: warning: " << w << "\n";
+  if (!o.out.empty()) check_output_dir(o.out, "calibrate");
+  print_scene_notes(base, "dem");
 
   CalibrationSearch search;
   search.target = o.target;
@@ -72,6 +73,8 @@ void run_calibrate(const CalibrateOptions& o) {
     char label[64];
     std::snprintf(label, sizeof label, "dem mu=%.4g", friction);
     const PackRun run = pack_and_analyse(scene, "dem", o.threads, make_progress_bar(label));
+    if (!run.analysis_error.empty())  // no porosity to calibrate on: stop rather than use a made-up one
+      throw RunFailure("dem run at friction " + std::to_string(friction) + ": " + run.analysis_error, kExitAnalysisFailed);
     stds.push_back(run.analysis.bulk_std);
     times.push_back(run.pack_s);
     return run.analysis.bulk_mean;
@@ -93,7 +96,7 @@ void run_calibrate(const CalibrateOptions& o) {
     for (std::size_t k = 0; k < result.steps.size(); ++k)
       steps.push_back({{"friction", result.steps[k].value}, {"porosity", result.steps[k].response},
                        {"porosity_std", stds[k]}, {"pack_s", times[k]}});
-    OutputDir out(o.out);
+    OutputDir out(o.out, "calibrate");
     out.file("calibrate.json") << nlohmann::json{{"parameter", "particle_particle.friction"},
                                                  {"target_porosity", o.target},
                                                  {"tolerance", o.tolerance},
@@ -123,7 +126,7 @@ void add_calibrate_command(CLI::App& app) {
   cal->add_option("--tolerance", o->tolerance, "accept |porosity - target| <= this (default 0.002)");
   cal->add_option("--max-runs", o->max_runs, "DEM runs at most, bracket ends included (default 8)");
   cal->add_option("--bracket", o->bracket, "friction range lo,hi searched (default 0.05,0.6)");
-  cal->add_option("--threads", o->threads, "threads per DEM run (0 = all cores)")->check(CLI::NonNegativeNumber);
+  add_threads_option(*cal, o->threads, "threads per DEM run (0 = all cores)");
   cal->add_option("--out", o->out, "also write calibrate.json (the runs and the result) here");
   cal->callback([o] { run_calibrate(*o); });
 }

@@ -5,6 +5,7 @@
 #include "app/commands.hpp"
 #include "core/output_dir.hpp"
 #include "core/scene_echo.hpp"
+#include "app/pack_run.hpp"
 
 namespace packbed {
 
@@ -21,14 +22,16 @@ void add_check_command(CLI::App& app) {
   check->add_option("--out", options->out, "also write scene.toml and scene.json into this directory");
   check->callback([options] {
     const Scene scene = load_scene(options->scene);
-    for (const std::string& a : scene.assumptions) std::cerr << "packbed: assumed: " << a << "\n";
-    for (const std::string& w : scene.warnings) std::cerr << "packbed: warning: " << w << "\n";
+    if (!options->out.empty()) check_output_dir(options->out, "check");
+    print_plan(std::cerr, scene);
+    for (const Note& a : scene.assumptions) std::cerr << "packbed: assumed: " << a.text << "\n";
+    for (const Note& w : scene.warnings) std::cerr << "packbed: warning: " << w.text << "\n";
     if (options->json)
       std::cout << to_json(scene).dump(2) << "\n";
     else
       std::cout << to_toml(scene);
     if (!options->out.empty()) {
-      OutputDir dir(options->out);
+      OutputDir dir(options->out, "check");
       dir.file("scene.toml") << to_toml(scene);
       dir.file("scene.json") << to_json(scene).dump(2) << "\n";
       dir.commit();

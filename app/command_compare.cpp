@@ -74,9 +74,10 @@ PackRun run_liggghts(const Scene& scene, const fs::path& deck_dir) {
   return run;
 }
 
-std::string profiles_svg(const std::vector<PackRun>& runs) {
+std::string profiles_svg(const std::vector<const PackRun*>& runs) {
   std::vector<PlotSeries> series;
-  for (const PackRun& run : runs) {
+  for (const PackRun* analysed : runs) {
+    const PackRun& run = *analysed;
     PlotSeries s;
     s.label = run.method;
     for (const porosity::ProfilePoint& p : run.analysis.profile) {
@@ -88,17 +89,6 @@ std::string profiles_svg(const std::vector<PackRun>& runs) {
   return overlay_plot_svg(series, {"Radial porosity profiles", "distance from outer wall [mm]", "porosity", 1e3,
                                    0.0, 1.0});
 }
-
-// Removes the method directories this command created when the whole output cannot be completed.
-struct CreatedDirs {
-  std::vector<fs::path> dirs;
-  bool keep = false;
-  ~CreatedDirs() {
-    if (keep) return;
-    std::error_code ec;
-    for (const fs::path& d : dirs) fs::remove_all(d, ec);
-  }
-};
 
 }  // namespace
 
@@ -113,14 +103,15 @@ void add_compare_command(CLI::App& app) {
       "compare", "pack the same scene and seed with several methods; porosity, error and speed-up against dem");
   add_scene_options(*compare, options->scene);
   compare->add_option("--methods", options->methods, "comma-separated: drop, dem, liggghts (default drop,dem)");
-  compare->add_option("--threads", options->threads, "threads per run (0 = all cores)")->check(CLI::NonNegativeNumber);
+  add_threads_option(*compare, options->threads, "threads per run (0 = all cores)");
   compare->add_option("--out", options->out, "write compare.md, compare.csv, profiles.svg and <method>/ here")
       ->required();
   compare->callback([options] {
     const std::vector<std::string> methods = parse_method_list(options->methods, "--methods", compare_methods());
     const Scene scene = load_scene(options->scene);
-    for (const std::string& a : scene.assumptions) std::cerr << "packbed: assumed: " << a << "\n";
-    for (const std::string& w : scene.warnings) std::cerr << "packbed: warning: " << w << "\n";
+    check_output_dir(options->out, "compare");
+    for (const Note& a : scene.assumptions) std::cerr << "packbed: assumed: " << a.text << "\n";
+    for (const Note& w : scene.warnings) std::cerr << "packbed: warning: " << w.text << "\n";
 
     std::vector<PackRun> runs;
     std::vector<CompareEntry> entries;
@@ -146,35 +137,40 @@ void add_compare_command(CLI::App& app) {
       }
       std::cerr << "packbed: compare: packing with " << method << "\n";
       runs.push_back(pack_and_analyse(scene, method, options->threads, make_progress_bar(method)));
-      entries.push_back(compare_entry(runs.back()));
+      if (runs.back().analysis_error.empty())
+        entries.push_back(compare_entry(runs.back()));
+      else
+        entries.push_back(skipped_entry(method, "analysis failed: " + runs.back().analysis_error));
     }
     const CompareTable table = make_compare_table(entries);
     std::cout << "scene " << scene.name << ", seed " << scene.seed << "\n";
     write_compare_text(std::cout, table);
 
-    // Everything or nothing: the method directories first, then the summary files; a failure on the
-    // way removes the method directories this run created.
-    CreatedDirs created;
-    if (!fs::exists(options->out)) created.dirs.push_back(options->out);
+    // Everything or nothing: the method directories, the summary files and the LIGGGHTS deck go into
+    // one stage that replaces the output directory at once.
+    OutputDir out(options->out, "compare");
+    std::vector<const PackRun*> analysed;
     for (const PackRun& run : runs) {
-      const fs::path dir = fs::path(options->out) / run.method;
-      if (!fs::exists(dir)) created.dirs.push_back(dir);
-      write_run(dir.string(), run);
+      write_run_files(out, run.method + "/", run);
+      if (run.analysis_error.empty()) analysed.push_back(&run);
     }
-    OutputDir out(options->out);
     write_compare_csv(out.file("compare.csv"), table);
     std::ostream& md = out.file("compare.md");
     md << "# packbed compare: scene " << scene.name << ", seed " << scene.seed << "\n\n";
     write_compare_markdown(md, table);
-    out.file("profiles.svg") << profiles_svg(runs);
-    out.commit();
-    created.keep = true;
-    if (!deck.empty()) {  // keep the deck and LIGGGHTS' log beside the run, drop the scratch copy
+    out.file("profiles.svg") << profiles_svg(analysed);
+    if (!deck.empty()) {  // keep the deck and LIGGGHTS' log beside the run (also when liggghts failed)
       std::error_code ec;
-      fs::create_directories(fs::path(options->out) / "liggghts", ec);  // also when liggghts failed
-      fs::copy(deck, fs::path(options->out) / "liggghts" / "deck", fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+      fs::copy(deck, fs::path(out.directory("liggghts")) / "deck", fs::copy_options::recursive, ec);
       fs::remove_all(deck, ec);
     }
+    out.commit();
+    int code = 0;
+    for (const PackRun& run : runs) {  // an analysis that failed outranks a pour that fell short
+      const int c = report_run_errors(run);
+      if (c == kExitAnalysisFailed || (c != 0 && code == 0)) code = c;
+    }
+    if (code != 0) throw RunFailure("compare: a method's run fell short (see above); its packing is written", code);
   });
 }
 

@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "core/input_error.hpp"
+#include "core/output_dir.hpp"
 #include "core/size_distribution.hpp"
 #include "packers/dem/liggghts_deck.hpp"
 
@@ -25,23 +26,14 @@ void add_export_command(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember({"liggghts"}));
   add_scene_options(*cmd, options->scene);
-  cmd->add_option("--out", options->out, "directory for the deck (must not exist yet)")->required();
+  cmd->add_option("--out", options->out, "directory for the deck (new, empty, or an earlier export)")->required();
   cmd->callback([options] {
     const Scene scene = load_scene(options->scene);
     const fs::path out(options->out);
-    if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out)))
-      throw InputError("--out", "'" + out.string() + "' already exists and is not empty");
-    // Written beside the target and renamed when complete, so a failure leaves nothing behind.
-    const fs::path staging = out.string() + ".partial-" + std::to_string(::getpid());
-    fs::remove_all(staging);
-    try {
-      write_liggghts_deck(scene, draw_radii(scene), staging.string());
-      if (fs::exists(out)) fs::remove(out);
-      fs::rename(staging, out);
-    } catch (...) {
-      fs::remove_all(staging);
-      throw;
-    }
+    check_output_dir(options->out, "export");
+    OutputDir dir(options->out, "export");
+    write_liggghts_deck(scene, draw_radii(scene), dir.directory(""));
+    dir.commit();
     std::cout << "LIGGGHTS 3.8 deck written to " << (out / "in.packbed").string() << "\n"
               << "run: cd " << out.string() << " && mpirun -np 2 liggghts -in in.packbed\n"
               << "then: packbed analyse " << (out / "packing.dump").string()

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "app/commands.hpp"
@@ -33,30 +34,25 @@ struct SweepOptions {
   int threads = 0;
 };
 
-// What makes two sweeps the same: everything that changes a result (not the number of workers).
-nlohmann::json arguments_json(const SweepOptions& o, const std::vector<std::optional<int>>& inserts,
+// What makes two sweeps the same: everything that changes a result (not the number of workers). The
+// overrides come from the options registered as such, so a new override is compared without a change
+// here.
+nlohmann::json arguments_json(const SweepOptions& o, const CLI::App& sweep, const std::vector<std::optional<int>>& inserts,
                               const std::vector<std::optional<int>>& plates, const std::vector<std::string>& methods) {
   auto counts = [](const std::vector<std::optional<int>>& v) {
     nlohmann::json j = nlohmann::json::array();
     for (const std::optional<int>& c : v) j.push_back(c ? nlohmann::json(*c) : nlohmann::json("scene"));
     return j;
   };
-  auto opt = [](const auto& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   const SceneOptions& s = o.scene;
-  return {{"scene", s.scene_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(fs::absolute(s.scene_file).string())},
-          {"preset", s.preset.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.preset)},
-          {"inserts", counts(inserts)},
-          {"plates", counts(plates)},
-          {"methods", methods},
-          {"container_diameter", opt(s.container_diameter)},
-          {"particle_diameter", opt(s.particle_diameter)},
-          {"particles", opt(s.particles)},
-          {"fill_height", opt(s.fill_height)},
-          {"material", opt(s.material)},
-          {"friction", opt(s.friction)},
-          {"wall_friction", opt(s.wall_friction)},
-          {"wall_thickness", opt(s.wall_thickness)},
-          {"seed", opt(s.seed)}};
+  nlohmann::json args = {
+      {"scene", s.scene_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(fs::absolute(s.scene_file).string())},
+      {"preset", s.preset.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.preset)},
+      {"inserts", counts(inserts)},
+      {"plates", counts(plates)},
+      {"methods", methods}};
+  args.update(overrides_json(sweep));
+  return args;
 }
 
 // A key missing from the saved side equals null: sweeps saved before an option existed still resume.
@@ -81,9 +77,7 @@ std::optional<nlohmann::json> read_json(const fs::path& p) {
 }
 
 void save_record(const fs::path& designs, const SweepRecord& r) {
-  OutputDir dir(designs.string());
-  dir.file(r.key + ".json") << to_json(r).dump(1) << '\n';
-  dir.commit();
+  write_file_atomically(designs / (r.key + ".json"), to_json(r).dump(1) + "\n");
 }
 
 struct Job {
@@ -104,19 +98,19 @@ SweepRecord failed_record(const Job& job, const std::string& preset, const std::
   r.inserts = job.spec.inserts.value_or(job.scene ? job.scene->inserts.count : 0);
   r.plates = job.spec.plates.value_or(job.scene ? job.scene->plates.count : 0);
   if (job.scene) {
-    r.warnings = job.scene->warnings;
+    r.warnings = notes_for_method(job.scene->warnings, job.spec.method);
     r.scene = to_json(*job.scene);
   }
   return r;
 }
 
-void run_sweep(const SweepOptions& o) {
+void run_sweep(const SweepOptions& o, const CLI::App& sweep) {
   std::vector<std::optional<int>> inserts{std::nullopt}, plates{std::nullopt};
   if (!o.inserts.empty()) inserts.assign({});
   for (int v : o.inserts.empty() ? std::vector<int>{} : parse_count_set(o.inserts, "--inserts")) inserts.push_back(v);
   if (!o.plates.empty()) plates.assign({});
   for (int v : o.plates.empty() ? std::vector<int>{} : parse_count_set(o.plates, "--plates")) plates.push_back(v);
-  const std::vector<std::string> methods = parse_method_list(o.methods, "--method", packing_methods());
+  const std::vector<std::string> methods = parse_method_list(o.methods, "--method", packing_method_names());
   const std::string preset = !o.scene.scene_file.empty() ? fs::path(o.scene.scene_file).stem().string()
                              : o.scene.preset.empty()    ? std::string("default")
                                                          : o.scene.preset;
@@ -144,15 +138,15 @@ void run_sweep(const SweepOptions& o) {
   if (buildable == 0 && first_error) throw *first_error;
 
   const fs::path dir(o.out), designs = dir / "designs", args_file = dir / "sweep_args.json";
-  const nlohmann::json args = arguments_json(o, inserts, plates, methods);
+  const nlohmann::json args = arguments_json(o, sweep, inserts, plates, methods);
   if (fs::exists(args_file)) {
     const std::optional<nlohmann::json> saved = read_json(args_file);
     const std::string diff = saved ? first_difference(*saved, args) : std::string("its sweep_args.json is unreadable");
     if (!diff.empty())
       throw InputError("--out", o.out + " holds a sweep with other arguments (" + diff +
                                     "); rerun with the same arguments to resume, or choose another directory");
-  } else if (fs::exists(dir) && !fs::is_directory(dir)) {
-    throw InputError("--out", o.out + " exists and is not a directory");
+  } else {
+    check_output_dir(o.out, "sweep");  // the rules every command's --out follows
   }
 
   // Reuse saved jobs; a saved job made from another scene means the directory belongs to another sweep.
@@ -171,15 +165,17 @@ void run_sweep(const SweepOptions& o) {
       throw InputError("--out", (designs / (job.key + ".json")).string() +
                                     " was packed from another scene (" + first_difference(r.scene, scene) +
                                     "); use another directory for this sweep");
+    if (r.retryable) continue;  // packed before but not analysed: pack again
     job.record = r;
     if (job.scene) ++resumed;
   }
 
   fs::create_directories(designs);
+  remove_stale_stages(dir);
+  remove_stale_stages(designs);
   if (!fs::exists(args_file)) {
-    OutputDir top(dir.string());
-    top.file("sweep_args.json") << args.dump(2) << '\n';
-    top.commit();
+    write_file_atomically(dir / kOutputMarker, "sweep\n");
+    write_file_atomically(args_file, args.dump(2) + "\n");
   }
   for (Job& job : jobs)  // designs that cannot be built are saved too, so the directory is complete
     if (!job.scene && !fs::exists(designs / (job.key + ".json"))) save_record(designs, *job.record);
@@ -217,8 +213,15 @@ void run_sweep(const SweepOptions& o) {
       }
       // Through JSON, exactly as a resumed run will read it back.
       r = sweep_record_from_json(to_json(r));
-      if (!job.transient_failure) save_record(designs, r);
-      else {
+      if (!job.transient_failure) {
+        try {
+          save_record(designs, r);
+        } catch (const std::exception& e) {  // e.g. a full disk: this design is packed again on a rerun
+          r = failed_record(job, preset, std::string("failed: ") + e.what());
+          job.transient_failure = true;
+        }
+      }
+      if (job.transient_failure || r.retryable) {
         std::lock_guard<std::mutex> lock(log);
         std::cerr << "\npackbed: sweep: " << job.key << " " << r.error << "\n";
       }
@@ -238,28 +241,35 @@ void run_sweep(const SweepOptions& o) {
   for (std::thread& t : pool) t.join();
 
   std::vector<SweepRecord> records;
-  int failed = 0, transient = 0;
+  int failed = 0, transient = 0, retryable = 0;
   for (const Job& job : jobs) {
     records.push_back(*job.record);
     failed += !job.record->ok;
     transient += job.transient_failure;
+    retryable += job.record->retryable;
   }
   const SweepTable table = make_sweep_table(records);
   write_sweep_text(std::cout, table);
-  OutputDir out(dir.string());
-  write_sweep_csv(out.file("sweep.csv"), table);
-  std::ostream& md = out.file("sweep.md");
+  std::ostringstream csv, md, svg, json;
+  write_sweep_csv(csv, table);
   md << "# packbed sweep: " << preset << "\n\n";
   write_sweep_markdown(md, table);
-  out.file("sweep.svg") << sweep_svg(table);
+  svg << sweep_svg(table);
   nlohmann::json summary = sweep_json(table);
   summary["arguments"] = args;
-  out.file("sweep.json") << summary.dump(2) << '\n';
-  out.commit();
+  json << summary.dump(2) << '\n';
+  write_file_atomically(dir / "sweep.csv", csv.str());
+  write_file_atomically(dir / "sweep.md", md.str());
+  write_file_atomically(dir / "sweep.svg", svg.str());
+  write_file_atomically(dir / "sweep.json", json.str());
   std::cerr << "packbed: sweep: packed " << pending.size() - static_cast<std::size_t>(transient) << " now, "
-            << resumed << " resumed, " << failed << " not packed\n";
+            << resumed << " resumed, " << failed << " not packed or not analysed\n";
   if (transient > 0)
     throw std::runtime_error(std::to_string(transient) + " design(s) failed (see above); rerun the same command to retry them");
+  if (retryable > 0)
+    throw RunFailure(std::to_string(retryable) + " design(s) were packed but could not be analysed (see above); "
+                     "rerun the same command to retry them",
+                     kExitAnalysisFailed);
 }
 
 }  // namespace
@@ -276,10 +286,9 @@ void add_sweep_command(CLI::App& app) {
   sweep->add_option("--plates", o->plates, "plate counts: a range or a list, e.g. 0,4,8,16");
   sweep->add_option("--method", o->methods, "drop, dem or a comma list (default drop)");
   add_scene_overrides(*sweep, s);
-  sweep->add_option("--threads", o->threads, "designs packed at once (0 = all cores); each run is single-threaded")
-      ->check(CLI::NonNegativeNumber);
+  add_threads_option(*sweep, o->threads, "designs packed at once (0 = all cores); each run is single-threaded");
   sweep->add_option("--out", o->out, "directory for sweep.csv/.md/.json/.svg and the per-design records")->required();
-  sweep->callback([o] { run_sweep(*o); });
+  sweep->callback([o, sweep] { run_sweep(*o, *sweep); });
 }
 
 }  // namespace packbed

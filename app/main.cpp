@@ -5,6 +5,7 @@
 #include "app/commands.hpp"
 #include "app/pack_run.hpp"
 #include "core/input_error.hpp"
+#include "core/output_dir.hpp"
 
 int main(int argc, char** argv) {
   using namespace packbed;
@@ -12,12 +13,12 @@ int main(int argc, char** argv) {
                "measure porosity"};
   app.set_version_flag("--version", std::string("packbed ") + PACKBED_VERSION);
   SceneOptions scene;
-  std::string method = "drop", out;
+  std::string method = packing_methods().front().name, out;
   int threads = 0;
   add_scene_options(app, scene);
-  app.add_option("--method", method, "packer: drop (fast, the default) or dem (reference)")
-      ->check(CLI::IsMember(packing_methods()));
-  app.add_option("--threads", threads, "threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--method", method, "packer: " + packing_methods_help())
+      ->check(CLI::IsMember(packing_method_names()));
+  add_threads_option(app, threads, "threads (0 = all cores)");
   app.add_option("--out", out, "write particles, report and profiles into this directory");
   add_check_command(app);
   add_analyse_command(app);
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   add_export_command(app);
   app.require_subcommand(0, 1);
 
+  install_stage_cleanup();
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) return run_pack(scene, method, threads, out);
@@ -40,6 +42,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "packbed: error: " << e.what() << " (see packbed --help)\n";
     return 2;
+  } catch (const RunFailure& e) {
+    std::cerr << "packbed: error: " << e.what() << "\n";
+    return e.exit_code;
   } catch (const InputError& e) {
     std::cerr << "packbed: error: " << e.what() << "\n";
     return 2;

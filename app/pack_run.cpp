@@ -11,6 +11,7 @@
 #include "core/packing_io.hpp"
 #include "core/scene_echo.hpp"
 #include "core/size_distribution.hpp"
+#include "geometry/scene_plan.hpp"
 #include "packers/dem/dem_packer.hpp"
 #include "packers/drop/drop_packer.hpp"
 #include "packers/rigid/rigid_packer.hpp"
@@ -41,7 +42,6 @@ nlohmann::json dem_json(const DemStats& s) {
           {"settled", s.settled},
           {"inserted", s.inserted},
           {"requested", s.requested},
-          {"threads_used", s.threads_used},
           {"final_kinetic_energy_j", s.final_kinetic_energy},
           {"warnings", s.warnings}};
 }
@@ -71,54 +71,110 @@ nlohmann::json rigid_json(const RigidStats& s) {
           {"warnings", s.warnings}};
 }
 
+// What fell short in a pour that inserts spheres and waits for them to settle (dem, rigid).
+std::string pour_shortfall(const std::string& method, std::int64_t inserted, std::int64_t requested, bool settled,
+                           double max_time) {
+  const std::string time_key = method + ".max_time";
+  std::string shortfall;
+  if (inserted < requested)
+    shortfall = method + " inserted " + std::to_string(inserted) + " of " + std::to_string(requested) +
+                " spheres (the insertion slab had no room for the rest)";
+  if (!settled)
+    shortfall += std::string(shortfall.empty() ? "" : "; ") + "the " + method + " bed did not settle within " + time_key + " = " +
+                 std::to_string(max_time) + " s";
+  return shortfall;
+}
+
+MethodOutput run_drop(const Scene& scene, const std::vector<double>& radii, int, const Progress& progress) {
+  DropResult r = drop_pack(scene, radii, progress);
+  std::string shortfall;
+  const auto requested = static_cast<std::int64_t>(radii.size());
+  if (r.stats.placed < requested && !r.stats.reached_fill_height)
+    shortfall = "drop placed " + std::to_string(r.stats.placed) + " of " + std::to_string(requested) + " spheres (" +
+                std::to_string(r.stats.abandoned) + " found no rest within drop.max_redrops)";
+  return {std::move(r.packing), drop_json(r.stats), shortfall};
+}
+
+MethodOutput run_dem(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress) {
+  DemResult r = dem_pack(scene, radii, threads, progress);
+  nlohmann::json report = dem_json(r.stats);
+  report["per_particle_step_s"] = r.stats.per_particle_step_s;
+  return {std::move(r.packing), report,
+          pour_shortfall("dem", r.stats.inserted, r.stats.requested, r.stats.settled, scene.dem.max_time)};
+}
+
+MethodOutput run_rigid(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress) {
+  RigidResult r = rigid_pack(scene, radii, threads, progress);
+  return {std::move(r.packing), rigid_json(r.stats),
+          pour_shortfall("rigid", r.stats.inserted, r.stats.requested, r.stats.settled, scene.rigid.max_time)};
+}
+
 }  // namespace
 
-const std::vector<std::string>& packing_methods() {
-  static const std::vector<std::string> methods{"drop", "dem", "rigid"};
+const std::vector<PackingMethod>& packing_methods() {
+  // One line per method; the first is the default.
+  static const std::vector<PackingMethod> methods{
+      {"drop", "fast, the default", run_drop},
+      {"dem", "reference", run_dem},
+      {"rigid", "rigid spheres, first version", run_rigid},
+  };
   return methods;
 }
 
+std::vector<std::string> packing_method_names() {
+  std::vector<std::string> names;
+  for (const PackingMethod& m : packing_methods()) names.push_back(m.name);
+  return names;
+}
+
+std::string packing_methods_help() {
+  std::string help;
+  for (const PackingMethod& m : packing_methods()) help += (help.empty() ? "" : ", ") + m.name + " (" + m.help + ")";
+  return help;
+}
+
 const std::vector<std::string>& compare_methods() {
-  static const std::vector<std::string> methods{"drop", "dem", "rigid", "liggghts"};
+  static const std::vector<std::string> methods = [] {
+    std::vector<std::string> names = packing_method_names();
+    names.push_back("liggghts");
+    return names;
+  }();
   return methods;
 }
 
 PackRun pack_and_analyse(const Scene& scene, const std::string& method, int threads,
                          const Progress& progress) {
+  const PackingMethod* packer = nullptr;
+  for (const PackingMethod& m : packing_methods())
+    if (m.name == method) packer = &m;
+  if (!packer)
+    throw InputError("--method", "unknown method '" + method + "' (valid: " + joined(packing_method_names()) + ")");
   PackRun run;
   run.scene = scene;
   run.method = method;
   run.threads = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const std::vector<double> radii = draw_radii(scene);
   const auto start = std::chrono::steady_clock::now();
-  if (method == "drop") {
-    DropResult result = drop_pack(scene, radii, progress);
-    run.packing = std::move(result.packing);
-    run.method_report = drop_json(result.stats);
-  } else if (method == "dem") {
-    DemResult result = dem_pack(scene, radii, run.threads, progress);
-    run.packing = std::move(result.packing);
-    run.method_report = dem_json(result.stats);
-    run.method_report["per_particle_step_s"] = result.stats.per_particle_step_s;
-  } else if (method == "rigid") {
-    RigidResult result = rigid_pack(scene, radii, run.threads, progress);
-    run.packing = std::move(result.packing);
-    run.method_report = rigid_json(result.stats);
-  } else {
-    throw InputError("--method", "unknown method '" + method + "' (valid: " + joined(packing_methods()) + ")");
-  }
+  MethodOutput output = packer->pack(scene, radii, run.threads, progress);
+  run.packing = std::move(output.packing);
+  run.method_report = std::move(output.report);
+  run.pour_error = std::move(output.shortfall);
   run.pack_s = seconds_since(start);
+  // From here on the packing is kept whatever happens: an analysis that fails is reported with it.
   const auto analyse_start = std::chrono::steady_clock::now();
-  run.analysis = analyse(run.packing, scene);
+  try {
+    run.analysis = analyse(run.packing, scene);
+  } catch (const InputError& e) {
+    run.analysis_error = e.what();
+  }
   run.analyse_s = seconds_since(analyse_start);
   return run;
 }
 
-std::vector<std::string> notes_for_method(const std::vector<std::string>& notes, const std::string& method) {
-  if (method != "drop") return notes;
+std::vector<std::string> notes_for_method(const std::vector<Note>& notes, const std::string& method) {
   std::vector<std::string> kept;
-  for (const std::string& note : notes)
-    if (note.rfind("dem", 0) != 0) kept.push_back(note);
+  for (const Note& note : notes)
+    if (note.method.empty() || note.method == method || method == "input") kept.push_back(note.text);
   return kept;
 }
 
@@ -128,7 +184,9 @@ void print_scene_notes(const Scene& scene, const std::string& method) {
 }
 
 nlohmann::json report_json(const PackRun& run) {
-  nlohmann::json report = to_json(run.analysis);
+  nlohmann::json report = run.analysis_error.empty() ? to_json(run.analysis) : nlohmann::json::object();
+  if (!run.analysis_error.empty()) report["analysis_failed"] = run.analysis_error;
+  if (!run.pour_error.empty()) report["pour_incomplete"] = run.pour_error;
   report["packbed_version"] = PACKBED_VERSION;
   report["method"] = run.method;
   report["particles"] = run.packing.size();
@@ -139,42 +197,80 @@ nlohmann::json report_json(const PackRun& run) {
     report["timing"]["per_particle_step_s"] = run.method_report["per_particle_step_s"];
   if (!run.method_report.is_null()) report[run.method] = run.method_report;
   report["scene"] = to_json(run.scene);
+  report["plan"] = plan_json(run.scene);
   report["assumptions"] = notes_for_method(run.scene.assumptions, run.method);
   report["warnings"] = notes_for_method(run.scene.warnings, run.method);
   return report;
 }
 
+nlohmann::json plan_json(const Scene& scene) {
+  const ScenePlan plan = plan_scene(scene);
+  nlohmann::json cells = nlohmann::json::array();
+  for (const CellPlan& c : plan.cells) {
+    std::vector<double> diameters;
+    for (std::size_t k : c.classes) diameters.push_back(scene.sizes.classes[k].diameter);
+    cells.push_back({{"name", c.cell.name}, {"free_area_m2", c.cell.area}, {"max_diameter_m", 2 * c.cell.max_radius},
+                     {"admitted_diameters_m", diameters}});
+  }
+  return {{"outer_face_radius_m", plan.outer_face},
+          {"free_area_m2", plan.free_area},
+          {"expected_bed_height_m", plan.expected_bed_height},
+          {"expected_packing_fraction", kExpectedPackingFraction},
+          {"cells", cells}};
+}
+
+void print_plan(std::ostream& out, const Scene& scene) {
+  const ScenePlan plan = plan_scene(scene);
+  out << "packbed: plan: expected bed height " << plan.expected_bed_height * 1e3 << " mm"
+      << (scene.amount.fill_height && *scene.amount.fill_height == plan.expected_bed_height
+              ? std::string(" (the fill height)")
+              : " at packing fraction " + std::to_string(kExpectedPackingFraction).substr(0, 4))
+      << " over a free area of " << plan.free_area * 1e6 << " mm^2 in " << plan.cells.size() << " cell"
+      << (plan.cells.size() == 1 ? "" : "s") << "\n";
+}
+
 void print_summary(std::ostream& out, const PackRun& run) {
-  const nlohmann::json porosity = to_json(run.analysis)["porosity"];
   out << std::fixed << std::setprecision(3);
   if (run.method == "input")
     out << run.packing.size() << " spheres read\n";
   else
     out << "method " << run.method << ", " << run.packing.size() << " spheres packed in "
         << run.pack_s << " s\n";
+  if (!run.analysis_error.empty()) {
+    out << "not analysed (see the error)\n";
+    return;
+  }
+  const nlohmann::json porosity = to_json(run.analysis)["porosity"];
   out << "bulk porosity " << std::setprecision(4) << porosity["bulk"]["mean"].get<double>()
       << " ± " << porosity["bulk"]["std"].get<double>() << " over "
       << porosity["windows"].size() << " windows (analysis " << std::setprecision(3)
       << run.analyse_s << " s)\n";
 }
 
-void write_analysis_files(OutputDir& out, const PackRun& run) {
-  out.file("report.json") << report_json(run).dump(2) << '\n';
-  write_profile_csv(out.file("profile.csv"), run.analysis);
-  write_rdf_csv(out.file("rdf.csv"), run.analysis);
-  out.file("profile.svg") << profile_svg(run.analysis);
-  out.file("rdf.svg") << rdf_svg(run.analysis);
+void write_analysis_files(OutputDir& out, const PackRun& run, const std::string& prefix) {
+  out.file(prefix + "report.json") << report_json(run).dump(2) << '\n';
+  if (!run.analysis_error.empty()) return;
+  write_profile_csv(out.file(prefix + "profile.csv"), run.analysis);
+  write_rdf_csv(out.file(prefix + "rdf.csv"), run.analysis);
+  out.file(prefix + "profile.svg") << profile_svg(run.analysis);
+  out.file(prefix + "rdf.svg") << rdf_svg(run.analysis);
 }
 
-void write_run(const std::string& dir, const PackRun& run) {
-  OutputDir out(dir);
-  write_particles_csv(out.file("particles.csv"), run.packing);
+void write_run_files(OutputDir& out, const std::string& prefix, const PackRun& run) {
+  write_particles_csv(out.file(prefix + "particles.csv"), run.packing);
   const double R = run.scene.container.diameter / 2;
-  write_lammps_dump(out.file("particles.dump"), run.packing, Vec3(-R, -R, 0),
+  write_lammps_dump(out.file(prefix + "particles.dump"), run.packing, Vec3(-R, -R, 0),
                     Vec3(R, R, run.scene.container.height));
-  write_vtk(out.file("particles.vtk"), run.packing);
-  write_analysis_files(out, run);
-  out.commit();
+  write_vtk(out.file(prefix + "particles.vtk"), run.packing);
+  write_analysis_files(out, run, prefix);
+}
+
+int report_run_errors(const PackRun& run) {
+  if (!run.pour_error.empty()) std::cerr << "packbed: error: pour incomplete: " << run.pour_error << "\n";
+  if (!run.analysis_error.empty()) std::cerr << "packbed: error: analysis failed after packing: " << run.analysis_error << "\n";
+  if (!run.analysis_error.empty()) return kExitAnalysisFailed;
+  if (!run.pour_error.empty()) return kExitPourIncomplete;
+  return 0;
 }
 
 }  // namespace packbed

@@ -3,6 +3,7 @@
 // layer, with the timings. Shared by `packbed --method`, `compare` and `sweep`.
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,11 +24,44 @@ struct PackRun {
   AnalysisReport analysis;
   double pack_s = 0.0;
   double analyse_s = 0.0;
+  // Empty when the pour placed every sphere and (dem) settled; else what fell short.
+  std::string pour_error;
+  // Empty when the analysis succeeded; else why it failed (the packing is still kept and written).
+  std::string analysis_error;
 };
 
-// The packers `--method` accepts: "drop" (fast) and "dem" (reference). A drop bed relaxed by DEM
-// was measured and removed: it closed about a quarter of the gap to DEM (README, bench/README.md).
-const std::vector<std::string>& packing_methods();
+// Exit codes of a packing command (README, "Exit codes").
+inline constexpr int kExitAnalysisFailed = 3;  // packed and written, but the bed could not be analysed
+inline constexpr int kExitPourIncomplete = 4;  // packed, analysed and written, but the pour fell short
+
+// A command that cannot finish after packing (e.g. calibrate on a bed it cannot analyse): main prints
+// the message and exits with the code.
+struct RunFailure : std::runtime_error {
+  RunFailure(const std::string& message, int code) : std::runtime_error(message), exit_code(code) {}
+  int exit_code;
+};
+
+// What a packer hands back to the command line: the packing, its statistics as JSON, and what fell
+// short (empty when the pour is complete).
+struct MethodOutput {
+  Packing packing;
+  nlohmann::json report;
+  std::string shortfall;
+};
+
+// One packing method: its name, its line in --help, and how to run it.
+struct PackingMethod {
+  std::string name, help;
+  MethodOutput (*pack)(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress);
+};
+
+// The packers, one entry each (app/pack_run.cpp): --method, its help, its errors and the dispatch are
+// all built from this list. A drop bed relaxed by DEM was measured and removed: it closed about a
+// quarter of the gap to DEM (README, bench/README.md).
+const std::vector<PackingMethod>& packing_methods();
+std::vector<std::string> packing_method_names();
+// "drop (fast, the default), dem (reference)": for help texts.
+std::string packing_methods_help();
 
 // What `compare --methods` accepts: the packers and "liggghts" (the exported deck, when installed).
 const std::vector<std::string>& compare_methods();
@@ -35,21 +69,29 @@ const std::vector<std::string>& compare_methods();
 PackRun pack_and_analyse(const Scene& scene, const std::string& method, int threads,
                          const Progress& progress);
 
-// The scene's assumptions or warnings that concern `method`: resolution also settles the DEM time
-// step and insertion region, which a drop run never uses (those notes start with "dem").
-std::vector<std::string> notes_for_method(const std::vector<std::string>& notes, const std::string& method);
+// The scene's assumptions or warnings that concern `method` (a note names the method it concerns, or
+// none when it concerns every run).
+std::vector<std::string> notes_for_method(const std::vector<Note>& notes, const std::string& method);
 
 // Prints the scene's assumptions and warnings for `method` on stderr, one "packbed: ..." line each.
 void print_scene_notes(const Scene& scene, const std::string& method);
 
 nlohmann::json report_json(const PackRun& run);
+
+// The scene plan (expected bed height, free area, cells and the sizes they admit) as JSON, and as
+// lines on `out` ("packbed: plan: ...").
+nlohmann::json plan_json(const Scene& scene);
+void print_plan(std::ostream& out, const Scene& scene);
 void print_summary(std::ostream& out, const PackRun& run);
 
-// report.json, profile.csv, rdf.csv and the SVG plots; the caller commits.
-void write_analysis_files(OutputDir& out, const PackRun& run);
+// report.json, profile.csv, rdf.csv and the SVG plots under `prefix`; the caller commits.
+void write_analysis_files(OutputDir& out, const PackRun& run, const std::string& prefix = "");
 
-// Writes particles.csv, particles.dump, particles.vtk, report.json, profile.csv, rdf.csv and the
-// SVG plots into dir, all or nothing.
-void write_run(const std::string& dir, const PackRun& run);
+// particles.csv, particles.dump, particles.vtk and the analysis files (report.json only, saying what
+// failed, when the analysis failed), under `prefix` ("" or "drop/"); the caller commits.
+void write_run_files(OutputDir& out, const std::string& prefix, const PackRun& run);
+
+// The exit code of a finished run: 0, kExitAnalysisFailed or kExitPourIncomplete; prints the errors.
+int report_run_errors(const PackRun& run);
 
 }  // namespace packbed

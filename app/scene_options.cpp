@@ -1,16 +1,18 @@
 #include "app/scene_options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/input_error.hpp"
-#include "core/joined.hpp"
 #include "core/material_library.hpp"
 #include "core/presets.hpp"
-#include "core/scene_file.hpp"
 #include "core/scene_resolve.hpp"
+#include "core/scene_file.hpp"
 #include "core/size_distribution.hpp"
-#include "geometry/region_cells.hpp"
+#include "geometry/scene_plan.hpp"
+#include "porosity/analysis.hpp"
 
 namespace packbed {
 
@@ -25,15 +27,61 @@ void add_scene_options(CLI::App& app, SceneOptions& o) {
 }
 
 void add_scene_overrides(CLI::App& app, SceneOptions& o) {
-  app.add_option("--container-diameter", o.container_diameter, "container inner diameter [m]");
-  app.add_option("--particle-diameter", o.particle_diameter, "monodisperse particles of this diameter [m]");
-  app.add_option("--particles", o.particles, "number of particles");
-  app.add_option("--fill-height", o.fill_height, "fill the bed to this height [m]");
-  app.add_option("--material", o.material, "material of particles and walls: glass or polypropylene");
-  app.add_option("--friction", o.friction, "particle-particle friction coefficient (e.g. from calibrate)");
-  app.add_option("--wall-friction", o.wall_friction, "particle-wall friction coefficient");
-  app.add_option("--wall-thickness", o.wall_thickness, "thickness of inserts and plates [m]");
-  app.add_option("--seed", o.seed, "random seed");
+  app.add_option("--container-diameter", o.container_diameter, "container inner diameter [m]")->group(kOverridesGroup);
+  app.add_option("--particle-diameter", o.particle_diameter, "monodisperse particles of this diameter [m]")->group(kOverridesGroup);
+  app.add_option("--particles", o.particles, "number of particles")->group(kOverridesGroup);
+  app.add_option("--fill-height", o.fill_height, "fill the bed to this height [m]")->group(kOverridesGroup);
+  app.add_option("--material", o.material, "material of particles and walls: glass or polypropylene")->group(kOverridesGroup);
+  app.add_option("--friction", o.friction, "particle-particle friction coefficient (e.g. from calibrate)")->group(kOverridesGroup);
+  app.add_option("--wall-friction", o.wall_friction, "particle-wall friction coefficient")->group(kOverridesGroup);
+  app.add_option("--wall-thickness", o.wall_thickness, "thickness of inserts and plates [m]")->group(kOverridesGroup);
+  app.add_option("--seed", o.seed, "random seed (0 .. 18446744073709551615)")->check(seed_validator())->group(kOverridesGroup);
+}
+
+nlohmann::json overrides_json(const CLI::App& app) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const CLI::Option* opt : app.get_options([](const CLI::Option* o) { return o->get_group() == kOverridesGroup; })) {
+    std::string key = opt->get_name(false, true);
+    key.erase(0, key.find_first_not_of('-'));
+    std::replace(key.begin(), key.end(), '-', '_');
+    if (opt->count() == 0) {
+      j[key] = nullptr;
+      continue;
+    }
+    // As the number it names when it is one, so a record keeps comparing equal however it was typed.
+    const std::string text = opt->results().back();
+    std::size_t used = 0;
+    try {
+      if (text.find_first_of(".eE") == std::string::npos && text.find_first_not_of("-0123456789") == std::string::npos) {
+        if (text[0] == '-') j[key] = std::stoll(text, &used);
+        else j[key] = std::stoull(text, &used);
+      } else {
+        const double v = std::stod(text, &used);
+        j[key] = v;
+      }
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != text.size()) j[key] = text;
+  }
+  return j;
+}
+
+CLI::Validator seed_validator() {
+  return CLI::Validator(
+      [](std::string& v) -> std::string {
+        const std::string max = std::to_string(std::numeric_limits<std::uint64_t>::max());
+        const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+        const std::string trimmed = digits ? v.substr(std::min(v.find_first_not_of('0'), v.size() - 1)) : v;
+        if (!digits || trimmed.size() > max.size() || (trimmed.size() == max.size() && trimmed > max))
+          return "the seed must be a whole number from 0 to " + max + " (got " + v + ")";
+        return "";
+      },
+      "SEED");
+}
+
+void add_threads_option(CLI::App& app, int& threads, const std::string& help) {
+  app.add_option("--threads", threads, help)->check(CLI::Range(0, kMaxThreads));
 }
 
 namespace {
@@ -87,30 +135,35 @@ Scene scene_from_options(const SceneOptions& o) {
   return s;
 }
 
-void check_cells(Scene& s) {
-  const std::vector<RegionCell> cells = region_cells(s);
-  const RegionCell* widest = nullptr;
-  for (const RegionCell& c : cells)
-    if (!widest || c.max_radius > widest->max_radius) widest = &c;
-  const double d_max = max_diameter(s.sizes), d_min = min_diameter(s.sizes);
-  if (widest && d_max / 2 > widest->max_radius) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "a particle of diameter %.6g m fits into no cell: the widest cell ('%s') admits diameters "
-                  "up to %.6g m",
-                  d_max, widest->name.c_str(), 2 * widest->max_radius);
-    throw InputError("particles.sizes", buf);
-  }
-  const std::vector<std::string> empty = inaccessible_cells(cells, d_min / 2);
-  if (!empty.empty()) {
-    s.warnings.push_back(std::to_string(empty.size()) + " of " + std::to_string(cells.size()) +
-                         " cells admit no particle and stay empty: " + joined(empty));
-  }
+void check_bed_fits_windows(const Scene& s) {
+  const ScenePlan plan = plan_scene(s);
+  const double floor_margin = floor_margin_diameters * mean_diameter(s.sizes);
+  const double top = plan.expected_bed_height - max_diameter(s.sizes) / 2;
+  const double span = top - floor_margin;
+  if (span >= s.analysis.window_height) return;
+  auto mm = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g mm", v * 1e3);
+    return std::string(buf);
+  };
+  char fraction[16];
+  std::snprintf(fraction, sizeof fraction, "%g", kExpectedPackingFraction);
+  const bool at_fill_height = s.amount.fill_height && *s.amount.fill_height == plan.expected_bed_height;
+  const std::string bed = at_fill_height ? "the fill height " + mm(plan.expected_bed_height)
+                                               : std::to_string(*s.amount.count) + " particles make a bed about " +
+                                                     mm(plan.expected_bed_height) + " high (at packing fraction " +
+                                                     fraction + ")";
+  const std::string extent = span > 0 ? "leaves z = " + mm(floor_margin) + " .. " + mm(top) + " (" + mm(span) + ")"
+                                      : "leaves nothing above the floor margin z = " + mm(floor_margin) +
+                                            " (3 mean diameters) once the largest radius is taken off the top";
+  throw InputError("analysis.window_height", bed + ", which " + extent + " for the analysis, less than one " +
+                                                 mm(s.analysis.window_height) +
+                                                 " window; use more particles or a smaller analysis.window_height");
 }
 
 Scene load_scene(const SceneOptions& options) {
   Scene s = resolve(scene_from_options(options));
-  check_cells(s);
+  check_bed_fits_windows(s);
   return s;
 }
 

@@ -2,6 +2,7 @@
 // The scene options every command shares (--scene/--preset and the overrides), and the one function
 // that turns them into a resolved, checked scene.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -23,18 +24,34 @@ struct SceneOptions {
 
 void add_scene_options(CLI::App& app, SceneOptions& options);
 
+// --seed accepts the whole numbers a seed can hold and rejects the rest (a negative or too large seed
+// would otherwise wrap round silently).
+CLI::Validator seed_validator();
+
+// --threads N: 0 (all cores) up to kMaxThreads, for every command that packs.
+inline constexpr int kMaxThreads = 1024;
+void add_threads_option(CLI::App& app, int& threads, const std::string& help);
+
 // The overrides alone (--container-diameter ... --seed), for a command that sets the scene choice and
 // the wall counts its own way (sweep).
 void add_scene_overrides(CLI::App& app, SceneOptions& options);
 
+// The help group of the overrides; overrides_json lists every option of that group.
+inline constexpr const char* kOverridesGroup = "Scene overrides";
+
+// The overrides given on `app`'s command line, one key per registered override (--wall-friction as
+// "wall_friction", a number when the value is one, null when not given): what a saved sweep compares.
+nlohmann::json overrides_json(const CLI::App& app);
+
 // The raw scene: the preset or the file, then the command-line overrides (not yet resolved).
 Scene scene_from_options(const SceneOptions& options);
 
-// scene_from_options, resolve, then the cell-accessibility check (check_cells).
+// scene_from_options, resolve (geometry/scene_plan.hpp), then check_bed_fits_windows.
 Scene load_scene(const SceneOptions& options);
 
-// Every particle class must fit into some region cell (else InputError on particles.sizes); cells no
-// particle fits into are named in scene.warnings. Lives in app/ because it needs the geometry layer.
-void check_cells(Scene& resolved);
+// The bed expected from the scene plan must hold one analysis window above the floor margin, else
+// InputError on analysis.window_height before anything is packed. Lives in app/ because the bed span
+// is the porosity layer's rule.
+void check_bed_fits_windows(const Scene& resolved);
 
 }  // namespace packbed

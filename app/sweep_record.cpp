@@ -23,10 +23,19 @@ SweepRecord sweep_record(const PackRun& run, const std::string& key, const std::
   r.key = key;
   r.preset = preset;
   r.method = run.method;
-  r.warnings = run.scene.warnings;
+  r.warnings = notes_for_method(run.scene.warnings, run.method);
+  if (!run.pour_error.empty()) r.warnings.push_back("pour incomplete: " + run.pour_error);
   r.inserts = run.scene.inserts.count;
   r.plates = run.scene.plates.count;
   r.particles = static_cast<std::int64_t>(run.packing.size());
+  r.pack_s = run.pack_s;
+  r.scene = to_json(run.scene);
+  if (!run.analysis_error.empty()) {  // packed but not analysed: a rerun may pack it differently
+    r.ok = false;
+    r.retryable = true;
+    r.error = "analysis failed: " + run.analysis_error;
+    return r;
+  }
   const AnalysisReport& a = run.analysis;
   r.D_over_d = a.D_over_d;
   double area = 0, weighted = 0;
@@ -57,6 +66,7 @@ nlohmann::json to_json(const SweepRecord& r) {
           {"preset", r.preset},
           {"method", r.method},
           {"status", r.ok ? "ok" : "failed"},
+          {"retryable", r.retryable},
           {"error", r.error},
           {"warnings", r.warnings},
           {"inserts", r.inserts},
@@ -84,6 +94,7 @@ SweepRecord sweep_record_from_json(const nlohmann::json& j) {
   r.method = j.at("method").get<std::string>();
   r.ok = j.at("status").get<std::string>() == "ok";
   r.error = j.at("error").get<std::string>();
+  r.retryable = j.value("retryable", false);  // records saved before the key existed are final
   r.warnings = j.at("warnings").get<std::vector<std::string>>();
   r.inserts = j.at("inserts").get<int>();
   r.plates = j.at("plates").get<int>();

@@ -22,6 +22,7 @@ struct SweepRecord {
   std::string key, preset, method;
   bool ok = true;                     // false: the design could not be packed (error says why)
   std::string error;
+  bool retryable = false;             // failed after packing (the analysis): a resumed sweep packs it again
   std::vector<std::string> warnings;  // the scene's (e.g. cells no particle fits into)
   int inserts = 0, plates = 0;
   std::int64_t particles = 0;

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/presets.hpp"
-#include "core/scene_resolve.hpp"
+#include "geometry/scene_plan.hpp"
 #include "core/size_distribution.hpp"
 #include "packers/drop/drop_packer.hpp"
 

@@ -11,6 +11,7 @@
 
 #include "core/input_error.hpp"
 #include "core/scene_echo.hpp"
+#include "core/scene_resolve.hpp"  // kMaxParticles
 
 namespace packbed {
 
@@ -104,7 +105,11 @@ struct Columns {
 };
 
 void add_sphere(const LineReader& in, std::vector<double>& data, double x, double y, double z, double r) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(r))
+    in.fail("a coordinate or radius is not a finite number");
   if (!(r > 0)) in.fail("radius " + std::to_string(r) + " is not positive");
+  if (data.size() / 4 >= static_cast<std::size_t>(kMaxParticles))
+    in.fail("more than " + std::to_string(kMaxParticles) + " spheres, the most a run can hold");
   data.insert(data.end(), {x, y, z, r});
 }
 
@@ -134,7 +139,11 @@ Packing read_dump(LineReader& in, std::string line) {
       if (!in.next(line)) in.fail("missing atom count");
       const std::vector<std::string> t = split(line);
       if (t.size() != 1) in.fail("expected the number of atoms");
-      atoms = static_cast<long>(in.number(t[0]));
+      const double count = in.number(t[0]);
+      if (!(count >= 0 && count <= static_cast<double>(kMaxParticles)) || count != std::floor(count))
+        in.fail("the number of atoms must be a whole number from 0 to " + std::to_string(kMaxParticles) + " (got " +
+                t[0] + ")");
+      atoms = static_cast<long>(count);
     } else if (item.find("BOX BOUNDS") != std::string::npos) {
       for (int k = 0; k < 3; ++k) {
         if (!in.next(line)) in.fail("missing box bounds");

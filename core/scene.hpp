@@ -118,6 +118,23 @@ struct AnalysisParameters {
   bool exclude_inaccessible = true;  // drop cells no particle fits into from the bulk figure
 };
 
+// A note of resolution: what it assumed that the user did not say, or a warning, and the packing method
+// it concerns (empty: every run; "dem": the DEM pour's time step and insertion slab, which a drop run
+// never uses).
+struct Note {
+  std::string text;
+  std::string method;
+  Note(std::string note_text, std::string for_method = {}) : text(std::move(note_text)), method(std::move(for_method)) {}
+  bool operator==(const Note& o) const { return text == o.text && method == o.method; }
+};
+
+// The texts of notes, in order.
+inline std::vector<std::string> note_texts(const std::vector<Note>& notes) {
+  std::vector<std::string> texts;
+  for (const Note& n : notes) texts.push_back(n.text);
+  return texts;
+}
+
 struct Scene {
   std::string name = "default";
   Container container;
@@ -134,8 +151,8 @@ struct Scene {
   RigidParameters rigid;
   AnalysisParameters analysis;
   std::uint64_t seed = 1;
-  std::vector<std::string> assumptions;  // what resolution assumed that the user did not say
-  std::vector<std::string> warnings;     // valid but suspicious (cells no particle fits into, large dt)
+  std::vector<Note> assumptions;  // what resolution assumed that the user did not say
+  std::vector<Note> warnings;     // valid but suspicious (cells no particle fits into, large dt)
 };
 
 }  // namespace packbed

@@ -66,8 +66,8 @@ std::string format_double(double v) {
 std::string to_toml(const Scene& s) {
   std::ostringstream o;
   o << "# packbed scene (SI units: m, kg, Pa, s)\n";
-  for (const std::string& a : s.assumptions) o << "# assumed: " << a << "\n";
-  for (const std::string& w : s.warnings) o << "# warning: " << w << "\n";
+  for (const Note& a : s.assumptions) o << "# assumed: " << a.text << "\n";
+  for (const Note& w : s.warnings) o << "# warning: " << w.text << "\n";
   o << "name = " << quoted(s.name) << "\nseed = " << s.seed << "\nunits = \"m\"\n";
 
   o << "\n[container]\ndiameter = " << format_double(s.container.diameter)
@@ -171,8 +171,8 @@ nlohmann::json to_json(const Scene& s) {
        {{"porosity_method", porosity_method_name(a.porosity_method)}, {"window_height", a.window_height},
         {"window_count", a.window_count}, {"mc_points", a.mc_points}, {"profile_bin", a.profile_bin},
         {"exclude_inaccessible", a.exclude_inaccessible}}},
-      {"assumptions", s.assumptions},
-      {"warnings", s.warnings},
+      {"assumptions", note_texts(s.assumptions)},
+      {"warnings", note_texts(s.warnings)},
   };
 }
 

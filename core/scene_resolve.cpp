@@ -10,23 +10,22 @@
 namespace packbed {
 namespace {
 
-// The outer wall's inner face: with thick inserts at D/2 - t/2, so the gap next to it is D/(2n+1) - t
-// like every other (docs/design.md, "Container and walls"; geometry's outer_face_radius uses the
-// same rule).
-double outer_face(const Scene& s) {
-  return s.container.diameter / 2 - (s.inserts.count > 0 ? s.inserts.thickness / 2 : 0.0);
-}
-
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
 
+// Every number of a scene is finite: an infinite height or size would reach the output as "inf".
+void require_finite(const std::string& key, double v, const char* unit) {
+  if (!std::isfinite(v)) throw InputError(key, "must be a finite number (got " + num(v) + unit + ")");
+}
 void require_positive(const std::string& key, double v, const char* unit = " m") {
+  require_finite(key, v, unit);
   if (!(v > 0)) throw InputError(key, "must be positive (got " + num(v) + unit + ")");
 }
 void require_non_negative(const std::string& key, double v, const char* unit = " m") {
+  require_finite(key, v, unit);
   if (!(v >= 0)) throw InputError(key, "must not be negative (got " + num(v) + unit + ")");
 }
 
@@ -38,6 +37,7 @@ void validate_material(const std::string& key, const Material& m) {
 }
 
 void validate_contact(const std::string& key, const ContactLaw& c) {
+  require_finite(key + ".friction", c.friction, "");
   if (!(c.friction >= 0)) throw InputError(key + ".friction", "must not be negative (got " + num(c.friction) + ")");
   if (!(c.restitution > 0 && c.restitution <= 1))
     throw InputError(key + ".restitution", "must lie in (0, 1] (got " + num(c.restitution) + ")");
@@ -49,10 +49,17 @@ void resolve_sizes(const Scene& s) {
   for (std::size_t i = 0; i < s.sizes.classes.size(); ++i) {
     const std::string key = "particles.sizes[" + std::to_string(i) + "]";
     require_positive(key + ".diameter", s.sizes.classes[i].diameter);
+    require_finite(key + ".fraction", s.sizes.classes[i].fraction, "");
     if (!(s.sizes.classes[i].fraction >= 0))
       throw InputError(key + ".fraction", "must not be negative (got " + num(s.sizes.classes[i].fraction) + ")");
     sum += s.sizes.classes[i].fraction;
   }
+  const double d_min = min_diameter(s.sizes), D = s.container.diameter, H = s.container.height;
+  if (D > kMaxContainerDiameters * d_min || H > kMaxContainerDiameters * d_min)
+    throw InputError(D > kMaxContainerDiameters * d_min ? "container.diameter" : "container.height",
+                     num(std::max(D, H)) + " m is more than " + num(kMaxContainerDiameters) +
+                         " times the smallest particle diameter " + num(d_min) +
+                         " m (the packers' grids have cells about one diameter wide)");
   if (std::abs(sum - 1) > 1e-6)
     throw InputError("particles.sizes", std::string(s.sizes.basis == SizeDistribution::Basis::mass ? "mass" : "number") +
                                             " fractions sum to " + num(sum) + ", not 1");
@@ -93,9 +100,9 @@ void resolve_inserts(Scene& s) {
   for (std::size_t k = 0; k < in.radii.size(); ++k) {
     const std::string key = "inserts.radii[" + std::to_string(k) + "]";
     const double r = in.radii[k];
-    if (r + t / 2 >= outer_face(s))
+    if (r + t / 2 >= outer_face_radius(s))
       throw InputError(key, "tube at r = " + num(r) + " m (outer face " + num(r + t / 2) +
-                                " m) is outside the container (outer wall face at r = " + num(outer_face(s)) + " m)");
+                                " m) is outside the container (outer wall face at r = " + num(outer_face_radius(s)) + " m)");
     if (r - t / 2 <= inner)
       throw InputError(key, "tube at r = " + num(r) + " m leaves no gap to the wall or axis inside it");
     inner = r + t / 2;
@@ -104,7 +111,7 @@ void resolve_inserts(Scene& s) {
 
 void resolve_plates(Scene& s) {
   RadialPlates& p = s.plates;
-  const double R = outer_face(s), t = p.thickness;
+  const double R = outer_face_radius(s), t = p.thickness;
   if (p.count < 0) throw InputError("plates.count", "must not be negative (got " + std::to_string(p.count) + ")");
   require_non_negative("plates.thickness", t);
   require_non_negative("plates.inner_radius", p.inner_radius);
@@ -145,15 +152,6 @@ void resolve_plates(Scene& s) {
       throw InputError("plates.angles[" + std::to_string(k) + "]", "angles must increase within [0, 2 pi)");
 }
 
-// Free cross-section area: the container minus tube and plate material.
-double free_area(const Scene& s) {
-  const double R = outer_face(s);
-  double area = M_PI * R * R;
-  for (double r : s.inserts.radii) area -= 2 * M_PI * r * s.inserts.thickness;
-  area -= s.plates.count * s.plates.thickness * (R - s.plates.inner_radius);
-  return std::max(area, 0.0);
-}
-
 void resolve_amount(Scene& s) {
   ParticleAmount& a = s.amount;
   const double v_mean = mean_particle_volume(s.sizes);
@@ -163,11 +161,18 @@ void resolve_amount(Scene& s) {
     throw InputError("particles.assumed_porosity", "must lie in [0, 1) (got " + num(a.assumed_porosity) + ")");
   if (a.count && *a.count <= 0)
     throw InputError("particles.count", "must be positive (got " + std::to_string(*a.count) + ")");
+  if (a.count && *a.count > kMaxParticles)
+    throw InputError("particles.count", std::to_string(*a.count) + " is more than the " +
+                                            std::to_string(kMaxParticles) + " particles a run can hold");
   if (a.mass) {
     require_positive("particles.mass", *a.mass, " kg");
     const double particle_mass = s.particle_material.density * v_mean;
-    const auto from_mass = static_cast<std::int64_t>(std::llround(*a.mass / particle_mass));
-    if (from_mass < 1) throw InputError("particles.mass", num(*a.mass) + " kg is less than one particle");
+    const double particles = std::round(*a.mass / particle_mass);
+    if (particles < 1) throw InputError("particles.mass", num(*a.mass) + " kg is less than one particle");
+    if (particles > static_cast<double>(kMaxParticles))
+      throw InputError("particles.mass", num(*a.mass) + " kg is about " + num(particles) + " particles, more than the " +
+                                             std::to_string(kMaxParticles) + " a run can hold");
+    const auto from_mass = static_cast<std::int64_t>(particles);
     if (a.count && *a.count != from_mass)
       throw InputError("particles.count", std::to_string(*a.count) + " conflicts with particles.mass, which gives " +
                                               std::to_string(from_mass));
@@ -176,28 +181,19 @@ void resolve_amount(Scene& s) {
                               " kg and the mean particle mass " + num(particle_mass) + " kg");
     a.count = from_mass;
   }
+  // A fill height without a count becomes a count in resolve() (geometry/scene_plan), which needs the
+  // free area; so does the default count.
   if (a.fill_height) {
     require_positive("particles.fill_height", *a.fill_height);
     if (*a.fill_height > s.container.height)
       throw InputError("particles.fill_height", num(*a.fill_height) + " m exceeds the container height " +
                                                     num(s.container.height) + " m");
-    if (!a.count) {
-      a.count = static_cast<std::int64_t>(
-          std::ceil(free_area(s) * *a.fill_height * (1 - a.assumed_porosity) / v_mean));
-      s.assumptions.push_back("particle count " + std::to_string(*a.count) + " from fill height " +
-                              num(*a.fill_height) + " m assumes porosity " + num(a.assumed_porosity) +
-                              " (an upper bound; packing stops at the fill height)");
-    }
-  }
-  if (!a.count) {
-    a.count = 40000;
-    s.assumptions.push_back("no particle amount given: 40000 particles");
   }
 }
 
 void resolve_dem(Scene& s) {
   DemParameters& d = s.dem;
-  const double d_min = min_diameter(s.sizes), d_max = max_diameter(s.sizes), H = s.container.height;
+  const double d_min = min_diameter(s.sizes);
   require_non_negative("dem.dt", d.dt, " s");
   require_positive("dem.rayleigh_fraction", d.rayleigh_fraction, "");
   require_positive("dem.insertion_rate", d.insertion_rate, " 1/s");
@@ -214,41 +210,15 @@ void resolve_dem(Scene& s) {
   const double t_rayleigh = rayleigh_time(s.particle_material, d_min / 2);
   if (d.dt == 0) {
     d.dt = d.rayleigh_fraction * t_rayleigh;
-    s.assumptions.push_back("dem.dt = " + num(d.rayleigh_fraction) + " x Rayleigh time of the smallest particle = " +
-                            num(d.dt) + " s");
+    s.assumptions.push_back({"dem.dt = " + num(d.rayleigh_fraction) + " x Rayleigh time of the smallest particle = " +
+                                 num(d.dt) + " s",
+                             "dem"});
   }
   if (d.dt > 0.2 * t_rayleigh)
-    s.warnings.push_back("dem.dt = " + num(d.dt) + " s exceeds 0.2 x Rayleigh time (" + num(0.2 * t_rayleigh) + " s)");
+    s.warnings.push_back({"dem.dt = " + num(d.dt) + " s exceeds 0.2 x Rayleigh time (" + num(0.2 * t_rayleigh) + " s)", "dem"});
   if (d.skin == 0) d.skin = 0.25 * d_min;
 
-  const bool auto_slab = d.insertion_z_min == 0 && d.insertion_z_max == 0;
-  if (auto_slab && d.pouring == DemParameters::Pouring::cloud) {
-    // The packer sizes the cloud from the pool it draws (pour::insertion_slab) and reports the slab.
-    s.assumptions.push_back("dem cloud: every particle is inserted at once into a dilute slab from the floor up, "
-                            "sized by the packer for the pool (the run reports the slab)");
-    return;
-  }
-  if (auto_slab) {
-    // Rain from above the expected bed top (porosity 0.45, on the loose side, over the free area).
-    const double bed = s.amount.fill_height
-                           ? *s.amount.fill_height
-                           : static_cast<double>(*s.amount.count) * mean_particle_volume(s.sizes) /
-                                 (free_area(s) * (1 - 0.45));
-    d.insertion_z_min = bed + 5 * d_max;
-    d.insertion_z_max = std::min(d.insertion_z_min + 10 * d_max, H - d_max / 2);
-    if (d.insertion_z_max - d.insertion_z_min < 2 * d_max) {
-      d.insertion_z_max = H - d_max / 2;
-      d.insertion_z_min = std::max(d_max, d.insertion_z_max - 2 * d_max);
-      s.warnings.push_back("container.height " + num(H) + " m leaves little room above the expected bed (" + num(bed) +
-                           " m) for pouring");
-    }
-    s.assumptions.push_back("dem insertion region z in [" + num(d.insertion_z_min) + ", " + num(d.insertion_z_max) +
-                            "] m, above the expected bed height " + num(bed) + " m");
-  }
-  if (!(d.insertion_z_min < d.insertion_z_max))
-    throw InputError("dem.insertion_z_max", "must exceed dem.insertion_z_min (" + num(d.insertion_z_min) + " m)");
-  if (d.insertion_z_max > H)
-    throw InputError("dem.insertion_z_max", num(d.insertion_z_max) + " m is above the container top " + num(H) + " m");
+  // The automatic rain slab needs the expected bed height: resolve() in geometry/scene_plan sets it.
 }
 
 }  // namespace
@@ -264,12 +234,17 @@ double insert_gap(double container_diameter, int n, double thickness) {
   return container_diameter / (2 * n + 1) - (n > 0 ? thickness : 0.0);
 }
 
+double outer_face_radius(const Scene& scene) {
+  const double t = scene.inserts.count > 0 ? scene.inserts.thickness : 0.0;
+  return scene.container.diameter / 2 - t / 2;
+}
+
 double rayleigh_time(const Material& m, double radius) {
   const double shear_modulus = m.youngs_modulus / (2 * (1 + m.poisson_ratio));
   return M_PI * radius * std::sqrt(m.density / shear_modulus) / (0.1631 * m.poisson_ratio + 0.8766);
 }
 
-Scene resolve(Scene s) {
+Scene resolve_values(Scene s) {
   s.assumptions.clear();
   s.warnings.clear();
   require_positive("container.diameter", s.container.diameter);

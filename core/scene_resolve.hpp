@@ -1,13 +1,29 @@
 #pragma once
-// Resolution and validation of a scene, done once at the edge: every default filled in, derived values
-// (insert radii, plate angles, particle count, time step, ...) computed, every value checked.
+// Resolution and validation of a scene, the part that needs no geometry: every default filled in,
+// derived values (insert radii, plate angles, time step, ...) computed, every value checked (finite,
+// in range). The full resolution, which also needs the cells, is resolve() in geometry/scene_plan.hpp.
 // Throws InputError(key, reason) with the scene file's dotted key.
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "core/scene.hpp"
 
 namespace packbed {
+
+// At most this many particles: packers index spheres with 32-bit integers and a DEM sphere takes
+// about 200 bytes, so 10^8 spheres already need about 20 GB, the memory of the largest machine the
+// project runs on.
+inline constexpr std::int64_t kMaxParticles = 100'000'000;
+
+// The container at most this many smallest particle diameters wide and high: the packers' grids have
+// cells about one diameter wide, so 10^4 diameters across is already 10^8 cells per layer.
+inline constexpr double kMaxContainerDiameters = 1e4;
+
+// Radius of the outer wall's inside face (docs/design.md, "Container and walls"): with thick inserts (n > 0, thickness t) the outer wall is as
+// thick as the tubes and centred on D/2, so its face is at D/2 - t/2 and every gap, the outermost
+// included, is D/(2n+1) - t. Without inserts (or with volume-less ones) it is D/2.
+double outer_face_radius(const Scene& scene);
 
 // Centre-line radii of n equidistant volume-less tubes in a cylinder of diameter D: with
 // D' = D/(2n+1), tube k (1..n, inside out) sits at (2k-1)D'/2.
@@ -19,6 +35,8 @@ double insert_gap(double container_diameter, int n, double thickness);
 // Rayleigh time of a sphere of radius R: pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = Y / (2(1+nu)).
 double rayleigh_time(const Material& material, double radius);
 
-Scene resolve(Scene raw);
+// Stage one of resolve(): everything except the particle count from a fill height (and the default
+// count), the DEM rain slab and the cell checks. Call resolve() (geometry/scene_plan.hpp) instead.
+Scene resolve_values(Scene raw);
 
 }  // namespace packbed

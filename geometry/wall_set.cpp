@@ -17,11 +17,6 @@ WallSet build_walls(const Scene& scene) {
   return set;
 }
 
-double outer_face_radius(const Scene& scene) {
-  const double t = scene.inserts.count > 0 ? scene.inserts.thickness : 0.0;
-  return scene.container.diameter / 2 - t / 2;
-}
-
 bool admits(const WallSet& walls, const Vec3& x, double r, double tolerance) {
   for (const Wall& w : walls.walls)
     if (signed_distance(w, x) < r - tolerance) return false;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/scene.hpp"
+#include "core/scene_resolve.hpp"  // outer_face_radius
 #include "core/vec.hpp"
 #include "geometry/wall.hpp"
 
@@ -17,11 +18,6 @@ struct WallSet {
 
 WallSet build_walls(const Scene& scene);
 
-// Radius of the outer wall's inside face (docs/design.md, "Container and walls"): with thick inserts
-// (n > 0, thickness t) the outer wall is as thick as the tubes and centred on D/2, so its face is at
-// D/2 - t/2 and every gap, the outermost included, is D/(2n+1) - t. Without inserts (or with
-// volume-less ones) it is D/2.
-double outer_face_radius(const Scene& scene);
 
 // A sphere of radius r at x is admissible when it lies inside the container (above the floor, inside
 // the outer wall) and overlaps no wall by more than `tolerance` (absolute, metres).

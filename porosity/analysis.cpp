@@ -22,7 +22,6 @@ namespace {
 
 using porosity::Region;
 
-constexpr double floor_margin_diameters = 3.0;
 constexpr double column_width_diameters = 2.0;
 
 std::string mm(double v) {
@@ -175,13 +174,16 @@ AnalysisReport analyse(const Packing& packing, const Scene& scene, const Analysi
   rep.bed_z_min = rep.floor_margin;
   rep.bed_z_max = rep.level - rep.max_radius;
   const double span = rep.bed_z_max - rep.bed_z_min;
-  if (span < ap.window_height)
+  if (span < ap.window_height) {
+    // Below the floor margin the bed has no span at all: say so rather than print a reversed range.
+    const std::string extent = span > 0 ? "(z = " + mm(rep.bed_z_min) + " .. " + mm(rep.bed_z_max) + ") is " + mm(span) + " high"
+                                        : "has no height: its top (level " + mm(rep.level) + " minus the largest radius, z = " +
+                                              mm(rep.bed_z_max) + ") is not above the floor margin z = " + mm(rep.bed_z_min);
     throw InputError("analysis.window_height",
-                     "the levelled bed (z = " + mm(rep.bed_z_min) + " .. " + mm(rep.bed_z_max) + ": " +
-                         "3 mean diameters above the floor to the level " + mm(rep.level) + " minus the largest radius) is " +
-                         mm(std::max(0.0, span)) + " high, less than one " + mm(ap.window_height) +
-                         " window (lowest column top at x = " + mm(rep.level_x) + ", y = " + mm(rep.level_y) +
-                         "); use a taller bed or a smaller analysis.window_height");
+                     "the levelled bed (3 mean diameters above the floor to the level minus the largest radius) " + extent +
+                         ", less than one " + mm(ap.window_height) + " window (lowest column top at x = " + mm(rep.level_x) +
+                         ", y = " + mm(rep.level_y) + "); use a taller bed or a smaller analysis.window_height");
+  }
   for (std::int32_t i : kept) {
     const double z = packing.centres(2, i);
     if (z >= rep.bed_z_min && z <= rep.bed_z_max) ++rep.spheres_in_bed;

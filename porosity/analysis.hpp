@@ -35,6 +35,9 @@
 
 namespace packbed {
 
+// The bed span starts this many mean diameters above the floor (the floor's ordering is left out).
+inline constexpr double floor_margin_diameters = 3.0;
+
 struct AnalysisOptions {
   bool subtract_overlaps = false;
   // Porosity of the same container without inserts (e.g. from a run of that scene); when absent the

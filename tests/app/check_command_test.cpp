@@ -165,7 +165,7 @@ TEST_CASE("check echoes a re-loadable resolved scene and writes it with --out", 
 }
 
 TEST_CASE("command-line overrides reach the resolved scene", "[unit]") {
-  const Run r = run("check --preset b --inserts 2 --particles 100 --fill-height 0.02 --material polypropylene "
+  const Run r = run("check --preset b --inserts 2 --particles 60000 --fill-height 0.05 --material polypropylene "
                     "--friction 0.11 --wall-friction 0.5 --wall-thickness 0.001 --container-diameter 0.1 --seed 9 "
                     "--particle-diameter 0.002");
   REQUIRE(r.code == 0);
@@ -177,8 +177,8 @@ TEST_CASE("command-line overrides reach the resolved scene", "[unit]") {
   CHECK(s.inserts.radii[1] == Approx(3 * 0.1 / 5 / 2));  // re-derived for the new diameter
   CHECK(s.sizes.classes.size() == 1);
   CHECK(s.sizes.classes[0].diameter == 0.002);
-  CHECK(*s.amount.count == 100);  // a cap together with the fill height
-  CHECK(*s.amount.fill_height == 0.02);
+  CHECK(*s.amount.count == 60000);  // a cap together with the fill height
+  CHECK(*s.amount.fill_height == 0.05);
   CHECK(s.particle_material.name == "polypropylene");
   CHECK(s.wall_material.poisson_ratio == 0.42);
   CHECK(s.particle_particle.friction == 0.11);  // --friction after --material

@@ -1,1 +1,1 @@
-packbed_add_test_suite(tests_core packbed::core)
+packbed_add_test_suite(tests_core packbed::core packbed::geometry)

@@ -5,7 +5,7 @@
 
 #include "core/input_error.hpp"
 #include "core/presets.hpp"
-#include "core/scene_resolve.hpp"
+#include "geometry/scene_plan.hpp"
 #include "core/size_distribution.hpp"
 
 using namespace packbed;
@@ -99,7 +99,7 @@ TEST_CASE("particle count from mass and from fill height", "[unit]") {
   const double expected = std::ceil(M_PI * 0.06 * 0.06 * 0.05 * 0.7 / (M_PI * std::pow(3e-3, 3) / 6));
   CHECK(*r.amount.count == static_cast<std::int64_t>(expected));
   bool noted = false;
-  for (const std::string& a : r.assumptions) noted |= a.find("fill height") != std::string::npos;
+  for (const Note& a : r.assumptions) noted |= a.text.find("fill height") != std::string::npos;
   CHECK(noted);
 
   s.amount.mass = 1.0;  // both mass and fill height
@@ -134,12 +134,15 @@ TEST_CASE("validation names the key of each bad value", "[unit]") {
   s.plates.count = 200;
   s.plates.thickness = 2e-3;
   CHECK(error_key(s) == "plates.count");
-  s.plates.count = 150;  // 2R sin(pi/150) = 2.51 mm > 2 mm: fits
-  CHECK(error_key(s) == "");
+  s.plates.count = 150;  // 2R sin(pi/150) = 2.51 mm > 2 mm: the plates fit, but no sector holds a sphere
+  CHECK(error_key(s, &message) == "particles.sizes");
+  CHECK_THAT(message, Catch::Contains("fits into no cell"));
   s = preset_scene("f", std::nullopt, 200);  // volume-less: sectors 1.9 mm wide at the wall, d >= 2.5 mm
   CHECK(error_key(s) == "plates.count");
-  s = preset_scene("f", std::nullopt, 150);  // 2.51 mm: resolve lets it through (the cell check decides)
-  CHECK(error_key(s) == "");
+  s = preset_scene("f", std::nullopt, 150);  // 2.51 mm arcs, but the sectors' inscribed circles are smaller
+  CHECK(error_key(s, &message) == "particles.sizes");
+  CHECK_THAT(message, Catch::Contains("widest cell"));
+  CHECK(error_key(preset_scene("f", std::nullopt, 40)) == "");
   s = preset_scene("a", 20);  // gap 120/41 = 2.93 mm < 3 mm
   CHECK(error_key(s, &message) == "particles.sizes");
   CHECK_THAT(message, Catch::Contains("fits into no cell"));

@@ -3,7 +3,7 @@
 #include <map>
 
 #include "core/presets.hpp"
-#include "core/scene_resolve.hpp"
+#include "geometry/scene_plan.hpp"
 #include "core/size_distribution.hpp"
 
 using namespace packbed;

@@ -1,0 +1,59 @@
+#pragma once
+// The scene plan: every value derived from a scene that needs the geometry (the outer wall's face, the
+// free area of each cell, which cells admit which particle sizes, the expected bed height), computed
+// here once and read by resolution, `check`, the command line, the report and the tests.
+//
+// It lives at the top of the geometry layer because it needs the cells (region_cells) and the outer
+// face rule (outer_face_radius), which core cannot see; porosity, the packers and app all sit above it.
+// resolve() below is the one entry to a resolved scene: core's resolve_values() (everything that needs
+// no geometry) followed by the steps that need the plan.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+#include "core/scene_resolve.hpp"
+#include "geometry/region_cells.hpp"
+
+namespace packbed {
+
+// The one packing fraction a bed is expected at before it is packed: 0.55 (porosity 0.45), on the
+// loose side of poured beds (0.58-0.64), so the expected height is an upper estimate. It places the
+// DEM rain slab above the bed, and a bed expected too short for the analysis windows at this fraction
+// is certainly too short.
+inline constexpr double kExpectedPackingFraction = 0.55;
+
+struct CellPlan {
+  RegionCell cell;                    // geometry, free area (cell.area) and the largest sphere radius
+  std::vector<std::size_t> classes;   // indices into scene.sizes.classes of the sizes that fit
+};
+
+struct ScenePlan {
+  double outer_face = 0.0;  // [m] radius of the outer wall's inner face (outer_face_radius)
+  double free_area = 0.0;   // [m^2] cross-section minus tube and plate material
+  std::vector<CellPlan> cells;
+  double expected_bed_height = 0.0;  // [m] the count at kExpectedPackingFraction over the free area,
+                                     // or particles.fill_height when that is lower
+};
+
+// The plan of a scene whose geometry and amount are resolved (as resolve() returns it).
+ScenePlan plan_scene(const Scene& scene);
+
+// Free cross-section area: the outer face's disk minus tube material (2 pi r t per tube, exact) and
+// plate material (exact, from the cells).
+double free_area(const Scene& scene);
+
+// Expected bed height of `count` particles of the scene's size distribution over `free_area`.
+double expected_bed_height(const Scene& scene, double free_area);
+
+// Names of the cells that admit some but not all of the particle sizes (they fill slowly and may stay
+// below the bed), with the largest diameter each admits.
+std::vector<std::string> partly_admitting_cells(const Scene& scene, const ScenePlan& plan);
+
+// Resolution and validation of a raw scene (preset, file, overrides): every default filled in, every
+// derived value computed, every value checked, including what only the geometry tells (the particle
+// count from a fill height, the DEM rain slab above the expected bed, sizes that fit no cell, a bed
+// expected above the container top). Throws InputError(key, reason) with the scene file's dotted key.
+Scene resolve(Scene raw);
+
+}  // namespace packbed
