@@ -23,7 +23,8 @@ namespace {
 // The stages under way, for the signal handler: fixed slots, so the handler allocates nothing.
 constexpr int kSlots = 8;
 char stage_paths[kSlots][4096];
-std::atomic<bool> stage_used[kSlots];
+std::atomic<bool> stage_used[kSlots];   // slot claimed
+std::atomic<bool> stage_ready[kSlots];  // path written: the handler may use it
 
 int register_stage(const std::string& path) {
   if (path.size() >= sizeof stage_paths[0]) return -1;
@@ -31,6 +32,7 @@ int register_stage(const std::string& path) {
     bool expected = false;
     if (stage_used[k].compare_exchange_strong(expected, true)) {
       std::memcpy(stage_paths[k], path.c_str(), path.size() + 1);
+      stage_ready[k] = true;
       return k;
     }
   }
@@ -38,7 +40,9 @@ int register_stage(const std::string& path) {
 }
 
 void unregister_stage(int slot) {
-  if (slot >= 0) stage_used[slot] = false;
+  if (slot < 0) return;
+  stage_ready[slot] = false;
+  stage_used[slot] = false;
 }
 
 // Removes a stage from the signal handler with plain system calls (a stage is at most two levels deep).
@@ -60,7 +64,7 @@ void remove_tree(const char* path, int depth) {
 
 extern "C" void on_terminating_signal(int sig) {
   for (int k = 0; k < kSlots; ++k)
-    if (stage_used[k]) remove_tree(stage_paths[k], 0);
+    if (stage_ready[k]) remove_tree(stage_paths[k], 0);
   ::signal(sig, SIG_DFL);
   ::raise(sig);
 }
@@ -124,7 +128,7 @@ OutputDir::~OutputDir() {
   entries_.clear();
   fs::remove_all(stage_, ec);
   for (int k = 0; k < kSlots; ++k)
-    if (stage_used[k] && stage_ == stage_paths[k]) unregister_stage(k);
+    if (stage_ready[k] && stage_ == stage_paths[k]) unregister_stage(k);
 }
 
 void OutputDir::open_stage() {
@@ -207,7 +211,7 @@ void OutputDir::commit() {
     committed_ = true;
   }
   for (int k = 0; k < kSlots; ++k)
-    if (stage_used[k] && stage_ == stage_paths[k]) unregister_stage(k);
+    if (stage_ready[k] && stage_ == stage_paths[k]) unregister_stage(k);
 }
 
 void write_file_atomically(const fs::path& path, const std::string& content) {

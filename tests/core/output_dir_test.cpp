@@ -2,6 +2,8 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <csignal>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "core/input_error.hpp"
@@ -142,5 +144,27 @@ TEST_CASE("write_file_atomically replaces a file whole and names it when it cann
   } catch (const std::runtime_error& e) {
     CHECK(std::string(e.what()).find("r.json") != std::string::npos);
   }
+  fs::remove_all(parent);
+}
+
+TEST_CASE("SIGTERM while a stage is being written removes it", "[unit]") {
+  const fs::path parent = fresh_dir("signal"), dir = parent / "run";
+  fs::create_directories(parent);
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {  // the child writes half an output, then is terminated
+    install_stage_cleanup();
+    OutputDir out(dir.string(), "pack");
+    out.file("particles.csv") << "x,y,z,r\n";
+    out.file("sub/report.json") << "{}\n";
+    out.file("particles.csv").flush();
+    ::raise(SIGTERM);
+    ::_exit(0);  // not reached
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGTERM);
+  CHECK(entries_in(parent) == 0);  // neither the output nor its stage
   fs::remove_all(parent);
 }
