@@ -51,6 +51,10 @@ LaguerreResult laguerre_analysis(const Packing& packing, const std::vector<std::
   }
   RT rt;
   rt.insert(input.begin(), input.end());
+  if (rt.dimension() < 3) {  // centres on a plane or a line: no bounded cell, reported as clipped
+    out.clipped.assign(nr, 1);
+    return out;
+  }
   std::vector<RT::Vertex_handle> vertex_of(packing.size());
   for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) vertex_of[static_cast<std::size_t>(v->info())] = v;
   const double margin = 0.2 * r_max;

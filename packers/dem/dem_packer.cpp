@@ -42,9 +42,9 @@ void check_inputs(const Scene& scene, const std::vector<double>& radii, int thre
   if (d.insertion_z_max != 0 && d.insertion_z_max <= d.insertion_z_min)
     throw InputError("dem.insertion_z_max", "must be above dem.insertion_z_min");
   if (!(scene.particle_particle.restitution > 0 && scene.particle_particle.restitution <= 1))
-    throw InputError("particle_particle.restitution", "must be in (0, 1]");
+    throw InputError("contact.particle_particle.restitution", "must lie in (0, 1]");
   if (!(scene.particle_wall.restitution > 0 && scene.particle_wall.restitution <= 1))
-    throw InputError("particle_wall.restitution", "must be in (0, 1]");
+    throw InputError("contact.particle_wall.restitution", "must lie in (0, 1]");
 }
 
 // dt from the scene (explicit, or a fraction of the Rayleigh time of the smallest sphere), with the
