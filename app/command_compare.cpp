@@ -17,6 +17,7 @@
 #include "app/progress_bar.hpp"
 #include "app/sweep_grid.hpp"
 #include "core/input_error.hpp"
+#include "core/joined.hpp"
 #include "core/output_dir.hpp"
 #include "core/packing_io.hpp"
 #include "core/size_distribution.hpp"
@@ -95,14 +96,15 @@ std::string profiles_svg(const std::vector<const PackRun*>& runs) {
 void add_compare_command(CLI::App& app) {
   struct Options {
     SceneOptions scene;
-    std::string methods = "drop,dem", out;
+    std::string methods = joined(packing_method_names(), ","), out;
     int threads = 0;
   };
   auto options = std::make_shared<Options>();
   CLI::App* compare = app.add_subcommand(
       "compare", "pack the same scene and seed with several methods; porosity, error and speed-up against dem");
   add_scene_options(*compare, options->scene);
-  compare->add_option("--methods", options->methods, "comma-separated: drop, dem, liggghts (default drop,dem)");
+  compare->add_option("--methods", options->methods,
+                      "comma-separated: " + joined(compare_methods()) + " (default " + options->methods + ")");
   add_threads_option(*compare, options->threads, "threads per run (0 = all cores)");
   compare->add_option("--out", options->out, "write compare.md, compare.csv, profiles.svg and <method>/ here")
       ->required();

@@ -1,4 +1,4 @@
-// `packbed --method drop|dem`: load scene → pack → analyse → write. No physics here.
+// `packbed --method NAME` (app/pack_run.cpp lists the methods): load scene → pack → analyse → write. No physics here.
 #include <chrono>
 #include <cstdio>
 #include <iostream>

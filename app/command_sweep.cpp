@@ -20,6 +20,7 @@
 #include "app/sweep_record.hpp"
 #include "app/sweep_table.hpp"
 #include "core/input_error.hpp"
+#include "core/joined.hpp"
 #include "core/output_dir.hpp"
 #include "core/scene_echo.hpp"
 
@@ -30,7 +31,7 @@ namespace fs = std::filesystem;
 
 struct SweepOptions {
   SceneOptions scene;  // inserts and plates stay empty: they come from the grid
-  std::string inserts, plates, methods = "drop", out;
+  std::string inserts, plates, methods = packing_methods().front().name, out;
   int threads = 0;
 };
 
@@ -284,7 +285,7 @@ void add_sweep_command(CLI::App& app) {
   preset->excludes(scene);
   sweep->add_option("--inserts", o->inserts, "insert counts: a range 0..7, a list 0,3,6, or both");
   sweep->add_option("--plates", o->plates, "plate counts: a range or a list, e.g. 0,4,8,16");
-  sweep->add_option("--method", o->methods, "drop, dem or a comma list (default drop)");
+  sweep->add_option("--method", o->methods, joined(packing_method_names()) + " or a comma list (default " + o->methods + ")");
   add_scene_overrides(*sweep, s);
   add_threads_option(*sweep, o->threads, "designs packed at once (0 = all cores); each run is single-threaded");
   sweep->add_option("--out", o->out, "directory for sweep.csv/.md/.json/.svg and the per-design records")->required();

@@ -1,6 +1,7 @@
 #include "app/pack_run.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <iomanip>
 #include <iostream>
 #include <thread>
@@ -221,12 +222,13 @@ nlohmann::json plan_json(const Scene& scene) {
 
 void print_plan(std::ostream& out, const Scene& scene) {
   const ScenePlan plan = plan_scene(scene);
-  out << "packbed: plan: expected bed height " << plan.expected_bed_height * 1e3 << " mm"
-      << (scene.amount.fill_height && *scene.amount.fill_height == plan.expected_bed_height
-              ? std::string(" (the fill height)")
-              : " at packing fraction " + std::to_string(kExpectedPackingFraction).substr(0, 4))
-      << " over a free area of " << plan.free_area * 1e6 << " mm^2 in " << plan.cells.size() << " cell"
-      << (plan.cells.size() == 1 ? "" : "s") << "\n";
+  const bool at_fill_height = scene.amount.fill_height && *scene.amount.fill_height == plan.expected_bed_height;
+  char how[64], line[240];
+  if (at_fill_height) std::snprintf(how, sizeof how, "(the fill height)");
+  else std::snprintf(how, sizeof how, "at packing fraction %g", kExpectedPackingFraction);
+  std::snprintf(line, sizeof line, "packbed: plan: expected bed height %.4g mm %s over a free area of %.6g mm^2 in %zu cell%s\n",
+                plan.expected_bed_height * 1e3, how, plan.free_area * 1e6, plan.cells.size(), plan.cells.size() == 1 ? "" : "s");
+  out << line;
 }
 
 void print_summary(std::ostream& out, const PackRun& run) {

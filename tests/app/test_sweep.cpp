@@ -12,6 +12,8 @@
 
 #include "app/rank_correlation.hpp"
 #include "app/sweep_grid.hpp"
+#include "app/pack_run.hpp"
+#include "app/sweep_record.hpp"
 #include "app/sweep_table.hpp"
 #include "core/input_error.hpp"
 #include "run_packbed.hpp"
@@ -235,6 +237,18 @@ TEST_CASE("packbed sweep resumes: only the missing design is packed and the tabl
   CHECK(other.err.find("--out") != std::string::npos);
   CHECK(other.err.find("inserts") != std::string::npos);
   CHECK(slurp(b / "sweep.csv") == csv_b);
+
+  // A design packed but not analysed is saved as retryable and packed again; a final failure is not.
+  for (const bool retryable : {true, false}) {
+    nlohmann::json record = nlohmann::json::parse(slurp(b / "designs" / "i0_p4_drop.json"));
+    record["status"] = "failed";
+    record["error"] = "analysis failed: a test";
+    record["retryable"] = retryable;
+    std::ofstream(b / "designs" / "i0_p4_drop.json") << record.dump(1);
+    const auto retry = run_packbed(grid + " --out '" + b.string() + "'");
+    CHECK(retry.code == 0);
+    CHECK(retry.err.find(retryable ? "1 to pack" : "0 to pack") != std::string::npos);
+  }
 }
 
 TEST_CASE("packbed sweep reports designs the geometry cannot hold instead of failing", "[regression]") {
@@ -270,4 +284,20 @@ TEST_CASE("packbed sweep: a bad grid or a preset without that wall is an input e
   CHECK(r3.code == 2);
   CHECK(r3.err.find("--method") != std::string::npos);
   CHECK_FALSE(fs::exists(dir));
+}
+
+TEST_CASE("a sweep record of a run whose analysis failed is retryable and keeps that through JSON", "[unit]") {
+  packbed::PackRun run;
+  run.method = "drop";
+  run.analysis_error = "analysis.window_height: the levelled bed has no height";
+  const packbed::SweepRecord r = packbed::sweep_record(run, "i0_p0_drop", "b");
+  CHECK_FALSE(r.ok);
+  CHECK(r.retryable);
+  CHECK(r.error.find("analysis failed") == 0);
+  const packbed::SweepRecord back = packbed::sweep_record_from_json(packbed::to_json(r));
+  CHECK(back.retryable);
+  CHECK_FALSE(back.ok);
+  nlohmann::json old = packbed::to_json(r);
+  old.erase("retryable");  // saved before the key existed: final
+  CHECK_FALSE(packbed::sweep_record_from_json(old).retryable);
 }
