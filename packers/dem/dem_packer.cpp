@@ -34,6 +34,7 @@ void check_inputs(const Scene& scene, const std::vector<double>& radii, int thre
   for (double r : radii)
     if (!(r > 0) || !std::isfinite(r)) throw InputError("particles", "radius " + fmt(r) + " m is not positive");
   if (threads < 1) throw InputError("threads", "must be at least 1");
+  if (!(d.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
   if (d.dt < 0) throw InputError("dem.dt", "must be >= 0 (0 = from the Rayleigh time)");
   if (d.dt == 0 && !(d.rayleigh_fraction > 0)) throw InputError("dem.rayleigh_fraction", "must be > 0");
   if (d.pouring == DemParameters::Pouring::rain && !(d.insertion_rate > 0))
@@ -58,13 +59,12 @@ void choose_time_step(const Scene& scene, double r_min, DemStats& st) {
                           " of the Rayleigh time (above 0.2: contacts may be under-resolved)");
 }
 
-dem::StepperSettings stepper_settings(const Scene& scene, double dt, double r_min, double top_z, int threads) {
+dem::StepperSettings stepper_settings(const Scene& scene, double dt, double top_z, int threads) {
   const DemParameters& prm = scene.dem;
   dem::StepperSettings settings;
   settings.dt = dt;
   settings.gravity = Vec3(0, 0, -prm.gravity);
-  // 0.1 d: on the 45 mm bench 0.05-0.25 d were within 10 % of each other, 0.1 d the cheapest.
-  settings.skin = prm.skin > 0 ? prm.skin : 0.1 * 2 * r_min;
+  settings.skin = prm.skin;  // resolved: 0.25 x the smallest diameter unless the scene gives one
   settings.threads = threads;
   settings.sort_spatially = true;
   // Nothing should move faster than a fall from the highest sphere (plus the release speed).
@@ -153,13 +153,12 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   choose_time_step(scene, r_min, st);
 
   // Insertion slab.
-  double bed_height = 0.0;
   const bool rain = prm.pouring == DemParameters::Pouring::rain;
-  const bool auto_slab = prm.insertion_z_max == 0;
-  pour::InsertionSlab slab = pour::insertion_slab(scene, radii, &bed_height);
+  const bool auto_slab = prm.insertion_z_max == 0;  // a cloud sized here (a rain slab comes resolved)
+  pour::InsertionSlab slab = pour::insertion_slab(scene, radii);
 
   // Stepper.
-  const dem::StepperSettings settings = stepper_settings(scene, st.dt_s, r_min, slab.z_max, threads);
+  const dem::StepperSettings settings = stepper_settings(scene, st.dt_s, slab.z_max, threads);
   const auto pp = dem::hertz_history_params(scene.particle_material, scene.particle_material, scene.particle_particle);
   const auto pw = dem::hertz_history_params(scene.particle_material, scene.wall_material, scene.particle_wall);
   Stepper<HertzHistory> stepper(walls, pp, pw, settings, static_cast<int>(radii.size()));
@@ -195,8 +194,7 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   }
   if (auto_slab)
     st.warnings.push_back("assumed: insertion slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
-                          " m (expected bed height " + fmt(bed_height) + " m at packing fraction " +
-                          fmt(pour::kBedPackingFraction) + (rain ? ")" : "; cloud at packing fraction <= " + fmt(pour::kCloudPackingFraction) + ")"));
+                          " m (cloud at packing fraction <= " + fmt(pour::kCloudPackingFraction) + ")");
   st.insertion_z_min = slab.z_min;
   st.insertion_z_max = slab.z_max;
   if (slab.z_max > walls.height)

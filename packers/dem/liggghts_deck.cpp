@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "core/input_error.hpp"
 #include "core/scene_resolve.hpp"
 #include "core/vec.hpp"
 #include "geometry/wall_set.hpp"
@@ -115,7 +116,8 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
   const double R = walls.radius;
   const double t_rayleigh = rayleigh_time(scene.particle_material, r_min);
   const double dt = prm.dt > 0 ? prm.dt : prm.rayleigh_fraction * t_rayleigh;
-  const double skin = prm.skin > 0 ? prm.skin : 0.1 * d_min;
+  if (!(prm.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
+  const double skin = prm.skin;
   const bool rain = prm.pouring == DemParameters::Pouring::rain;
   const pour::InsertionSlab slab = pour::insertion_slab(scene, radii);
   const double box_top = std::max(walls.height, slab.z_max) + 4 * r_max;

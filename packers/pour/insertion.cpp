@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/input_error.hpp"
 #include "geometry/cell_grid.hpp"
 
 namespace packbed::pour {
 
-InsertionSlab insertion_slab(const Scene& scene, const std::vector<double>& radii, double* bed_height) {
+InsertionSlab insertion_slab(const Scene& scene, const std::vector<double>& radii) {
+  const DemParameters& prm = scene.dem;
+  InsertionSlab slab{prm.insertion_z_min, prm.insertion_z_max};
+  if (prm.insertion_z_max > 0) return slab;
+  if (prm.pouring == DemParameters::Pouring::rain)
+    throw InputError("dem.insertion_z_max", "a rain pour needs its insertion slab (resolve() places it above the expected bed)");
   double solid_volume = 0.0, r_max = 0.0;
   for (double r : radii) {
     solid_volume += (4.0 / 3.0) * M_PI * r * r * r;
@@ -15,17 +21,7 @@ InsertionSlab insertion_slab(const Scene& scene, const std::vector<double>& radi
   }
   const double radius = scene.container.diameter / 2;
   const double area = M_PI * radius * radius;
-  const double bed = solid_volume / (kBedPackingFraction * area);
-  if (bed_height) *bed_height = bed;
-  const DemParameters& prm = scene.dem;
-  InsertionSlab slab{prm.insertion_z_min, prm.insertion_z_max};
-  if (prm.insertion_z_max > 0) return slab;
-  if (prm.pouring == DemParameters::Pouring::rain) {
-    if (slab.z_min == 0) slab.z_min = std::max(1.2 * bed, bed + 10 * r_max);
-    slab.z_max = slab.z_min + std::max(20 * r_max, 0.3 * bed);
-  } else {
-    slab.z_max = slab.z_min + std::max(4 * r_max, solid_volume / (kCloudPackingFraction * area));
-  }
+  slab.z_max = slab.z_min + std::max(4 * r_max, solid_volume / (kCloudPackingFraction * area));
   return slab;
 }
 

@@ -18,12 +18,11 @@ struct InsertionSlab {
   double z_min = 0.0, z_max = 0.0;  // [m]
 };
 
-// The slab of a scene: the one it gives (dem.insertion_z_max > 0), else an automatic one. Rain: above
-// the bed height expected at packing fraction 0.58 (1.2 x that height, at least 10 r_max above it),
-// 0.3 x the bed height or 20 r_max deep. Cloud: from dem.insertion_z_min up, tall enough to hold the pool
-// at packing fraction 0.15 (at least 4 r_max). `bed_height` receives the expected bed height.
-InsertionSlab insertion_slab(const Scene& scene, const std::vector<double>& radii, double* bed_height = nullptr);
-inline constexpr double kBedPackingFraction = 0.58;
+// The slab of a scene: the one it gives (dem.insertion_z_max > 0; resolve() places the rain slab
+// above the expected bed, geometry/scene_plan.hpp), else, for a cloud, one from dem.insertion_z_min up,
+// tall enough to hold the pool at packing fraction 0.15 over the outer wall's disk (at least 4 r_max).
+// A rain pour without a slab is an InputError on dem.insertion_z_max (the scene was not resolved).
+InsertionSlab insertion_slab(const Scene& scene, const std::vector<double>& radii);
 // 0.15 rather than RSA's easy 0.25: LIGGGHTS' insert/pack then places the whole pool as well.
 inline constexpr double kCloudPackingFraction = 0.15;
 

@@ -1,6 +1,8 @@
 // The LIGGGHTS bridge: deck contents, STL meshes, insertion cells; running it needs LIGGGHTS ([slow]).
 #include <catch2/catch.hpp>
 
+#include "geometry/scene_plan.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -41,7 +43,7 @@ Scene deck_scene(double thickness, DemParameters::Pouring pouring) {
   s.dem.pouring = pouring;
   s.dem.insertion_rate = 10000;
   s.dem.max_time = 0.03;
-  return s;
+  return resolve(s);
 }
 
 std::string slurp(const std::string& path) {

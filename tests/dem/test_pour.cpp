@@ -16,7 +16,7 @@ using namespace packbed;
 namespace {
 
 // 20 mm cylinder, one volume-less tube at r = 5 mm (15 mm high), one 1 mm thick plate from the tube
-// to the outer wall, 2 mm glass spheres. Resolved by hand.
+// to the outer wall, 2 mm glass spheres. Resolved as every run is (slab, skin, time step).
 Scene small_scene(DemParameters::Pouring pouring, int count) {
   Scene s;
   s.name = "dem_small";
@@ -39,7 +39,7 @@ Scene small_scene(DemParameters::Pouring pouring, int count) {
   s.dem.insertion_rate = 4000;
   s.dem.max_time = 0.6;
   s.seed = 42;
-  return s;
+  return resolve(s);
 }
 
 void check_contained(const Scene& scene, const DemResult& r) {
@@ -177,4 +177,24 @@ TEST_CASE("dem_pack rejects bad parameters with the key named", "[unit]") {
   bool warned = false;
   for (const auto& w : big.stats.warnings) warned = warned || w.find("Rayleigh") != std::string::npos;
   CHECK(warned);
+}
+
+TEST_CASE("dem_pack takes its rain slab and skin from the resolved scene only", "[unit]") {
+  const std::vector<double> radii(10, 1e-3);
+  auto key_of = [&](const Scene& scene) {
+    try {
+      dem_pack(scene, radii, 1);
+    } catch (const InputError& e) {
+      return e.key();
+    }
+    return std::string("none");
+  };
+  Scene scene = small_scene(DemParameters::Pouring::rain, 10);
+  scene.dem.insertion_z_min = scene.dem.insertion_z_max = 0;  // as if never resolved: no rule of its own
+  CHECK(key_of(scene) == "dem.insertion_z_max");
+  scene = small_scene(DemParameters::Pouring::rain, 10);
+  scene.dem.skin = 0;
+  CHECK(key_of(scene) == "dem.skin");
+  scene = small_scene(DemParameters::Pouring::rain, 10);
+  CHECK(scene.dem.skin == 0.25 * 2e-3);  // resolve's rule
 }
