@@ -1,6 +1,6 @@
 // DEM speed on the LIGGGHTS comparison scene: 3,500 glass spheres of 3.2 mm dropped at once (a cloud)
 // into a 45 mm cylinder, dt = 5e-6 s. Prints microseconds per particle-step for each thread count.
-//   bench_dem [physical_time_s=0.5] [threads=1,2] [dt=5e-6] [count=3500] [skin_m=3.2e-4 (0.1 d)] [seed=1]
+//   bench_dem [physical_time_s=0.5] [threads=1,2] [dt=5e-6] [count=3500] [skin_m=0 (0 = 0.1 d)] [seed=1]
 //   bench_dem deck DIR [physical_time_s=0.5] [dt=5e-6] [count=3500]
 //       writes the LIGGGHTS 3.8 deck of the same scene (bench/liggghts/compare runs both).
 // The packing of the first thread count is written to ./packbed_packing.csv (x,y,z,radius). The seed
@@ -72,8 +72,9 @@ int main(int argc, char** argv) {
   }
   const double dt = argc > 3 ? std::atof(argv[3]) : 5e-6;
   const int count = argc > 4 ? std::atoi(argv[4]) : 3500;
-  // 0.1 d, the skin these benchmarks were measured with (a resolved scene gets 0.25 d).
-  const double skin = argc > 5 ? std::atof(argv[5]) : 0.1 * 3.2e-3;
+  // 0 = 0.1 d, the skin these benchmarks were measured with (a resolved scene gets 0.25 d).
+  const double skin_arg = argc > 5 ? std::atof(argv[5]) : 0.0;
+  const double skin = skin_arg > 0 ? skin_arg : 0.1 * 3.2e-3;
   const std::uint64_t seed = argc > 6 ? std::strtoull(argv[6], nullptr, 10) : 1;
 
   const Scene scene = bench_scene(count, dt, physical_time, skin, seed);
