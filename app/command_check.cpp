@@ -1,11 +1,11 @@
-// `packbed check`: load, resolve and validate a scene, echo it fully resolved.
+// `packbed check`: load, resolve and validate a scene, echo it fully resolved with its plan.
 #include <iostream>
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/pack_run.hpp"
 #include "core/output_dir.hpp"
 #include "core/scene_echo.hpp"
-#include "app/pack_run.hpp"
 
 namespace packbed {
 
@@ -26,8 +26,11 @@ void add_check_command(CLI::App& app) {
     print_plan(std::cerr, scene);
     for (const Note& a : scene.assumptions) std::cerr << "packbed: assumed: " << a.text << "\n";
     for (const Note& w : scene.warnings) std::cerr << "packbed: warning: " << w.text << "\n";
-    if (options->json)
-      std::cout << to_json(scene).dump(2) << "\n";
+    if (options->json) {
+      nlohmann::json j = to_json(scene);
+      j["plan"] = plan_json(scene);  // what the geometry makes of it (expected bed, free area, cells)
+      std::cout << j.dump(2) << "\n";
+    }
     else
       std::cout << to_toml(scene);
     if (!options->out.empty()) {

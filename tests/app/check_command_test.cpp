@@ -161,6 +161,13 @@ TEST_CASE("check echoes a re-loadable resolved scene and writes it with --out", 
   CHECK(j["inserts"]["radii"].size() == 3);
   CHECK(j["plates"]["angles"].size() == 8);
   CHECK(j["particles"]["count"] == 40000);
+  // The plan: 4 annuli x 8 sectors; the cells' free areas add up to the free area.
+  REQUIRE(j["plan"]["cells"].size() == 32);
+  double area = 0;
+  for (const auto& c : j["plan"]["cells"]) area += c["free_area_m2"].get<double>();
+  CHECK(area == Approx(j["plan"]["free_area_m2"].get<double>()).epsilon(1e-12));
+  CHECK(j["plan"]["expected_bed_height_m"].get<double>() > 0.05);
+  CHECK(j["plan"]["expected_bed_height_m"].get<double>() < 0.15);
   fs::remove_all(out_dir);
 }
 
