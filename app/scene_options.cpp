@@ -153,11 +153,12 @@ void check_bed_fits_windows(const Scene& s) {
                                                : std::to_string(*s.amount.count) + " particles make a bed about " +
                                                      mm(plan.expected_bed_height) + " high (at packing fraction " +
                                                      fraction + ")";
-  const std::string extent = span > 0 ? "leaves z = " + mm(floor_margin) + " .. " + mm(top) + " (" + mm(span) + ")"
-                                      : "leaves nothing above the floor margin z = " + mm(floor_margin) +
-                                            " (3 mean diameters) once the largest radius is taken off the top";
-  throw InputError("analysis.window_height", bed + ", which " + extent + " for the analysis, less than one " +
-                                                 mm(s.analysis.window_height) +
+  const std::string extent =
+      span > 0 ? ": the span analysed (3 mean diameters above the floor to the top minus the largest radius) is z = " +
+                     mm(floor_margin) + " .. " + mm(top) + ", " + mm(span) + " high"
+               : ", which leaves nothing above the floor margin z = " + mm(floor_margin) +
+                     " (3 mean diameters) once the largest radius is taken off the top";
+  throw InputError("analysis.window_height", bed + extent + ", less than one " + mm(s.analysis.window_height) +
                                                  " window; use more particles or a smaller analysis.window_height");
 }
 
