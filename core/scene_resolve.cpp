@@ -214,6 +214,9 @@ void resolve_dem(Scene& s) {
                                  num(d.dt) + " s",
                              "dem"});
   }
+  if (d.max_time / d.dt > kMaxDemSteps)
+    throw InputError("dem.max_time", num(d.max_time) + " s at dem.dt = " + num(d.dt) + " s is more than " +
+                                         num(kMaxDemSteps) + " time steps");
   if (d.dt > 0.2 * t_rayleigh)
     s.warnings.push_back({"dem.dt = " + num(d.dt) + " s exceeds 0.2 x Rayleigh time (" + num(0.2 * t_rayleigh) + " s)", "dem"});
   if (d.skin == 0) d.skin = 0.25 * d_min;
@@ -281,10 +284,18 @@ Scene resolve_values(Scene s) {
 
   AnalysisParameters& an = s.analysis;
   require_positive("analysis.window_height", an.window_height);
-  if (an.window_count < 1) throw InputError("analysis.window_count", "must be at least 1");
-  if (an.mc_points < 1) throw InputError("analysis.mc_points", "must be at least 1");
+  // Upper bounds that keep an analysis finite: more windows than this overlap almost entirely, more
+  // Monte Carlo points take minutes per window, finer bins than this hold no statistics.
+  if (an.window_count < 1 || an.window_count > kMaxWindows)
+    throw InputError("analysis.window_count", "must be from 1 to " + std::to_string(kMaxWindows) + " (got " +
+                                                  std::to_string(an.window_count) + ")");
+  if (an.mc_points < 1 || an.mc_points > kMaxMonteCarloPoints)
+    throw InputError("analysis.mc_points", "must be from 1 to " + std::to_string(kMaxMonteCarloPoints) + " (got " +
+                                               std::to_string(an.mc_points) + ")");
   require_non_negative("analysis.profile_bin", an.profile_bin);
   if (an.profile_bin == 0) an.profile_bin = mean_diameter(s.sizes) / 40;
+  if (an.profile_bin < min_diameter(s.sizes) / 1000)
+    throw InputError("analysis.profile_bin", num(an.profile_bin) + " m is finer than a thousandth of the smallest diameter");
   return s;
 }
 

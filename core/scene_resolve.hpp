@@ -20,9 +20,16 @@ inline constexpr std::int64_t kMaxParticles = 100'000'000;
 // cells about one diameter wide, so 10^4 diameters across is already 10^8 cells per layer.
 inline constexpr double kMaxContainerDiameters = 1e4;
 
-// Radius of the outer wall's inside face (docs/design.md, "Container and walls"): with thick inserts (n > 0, thickness t) the outer wall is as
-// thick as the tubes and centred on D/2, so its face is at D/2 - t/2 and every gap, the outermost
-// included, is D/(2n+1) - t. Without inserts (or with volume-less ones) it is D/2.
+// Bounds that keep a run finite: analysis windows (more overlap almost entirely), Monte Carlo points
+// (10^9 take minutes), DEM time steps (10^9 steps of a small bed take days).
+inline constexpr int kMaxWindows = 1000;
+inline constexpr std::int64_t kMaxMonteCarloPoints = 1'000'000'000;
+inline constexpr double kMaxDemSteps = 1e9;
+
+// Radius of the outer wall's inside face (docs/design.md, "Container and walls"): with thick inserts
+// (n > 0, thickness t) the outer wall is as thick as the tubes and centred on D/2, so its face is at
+// D/2 - t/2 and every gap, the outermost included, is D/(2n+1) - t. Without inserts (or with
+// volume-less ones) it is D/2.
 double outer_face_radius(const Scene& scene);
 
 // Centre-line radii of n equidistant volume-less tubes in a cylinder of diameter D: with

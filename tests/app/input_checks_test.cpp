@@ -68,7 +68,7 @@ TEST_CASE("A bed that cannot fit or cannot be analysed is refused before packing
                 "analysis.window_height", out);
 }
 
-TEST_CASE("Counts, sizes and containers are bounded and finite", "[regression]") {
+TEST_CASE("Counts and sizes and containers are bounded and finite", "[regression]") {
   check_refused("--particles 9223372036854775807", "particles.count");
   const std::string sizes = "[particles]\nsizes = [{ diameter = 0.003, fraction = 1.0 }]\n";
   check_refused("check --scene '" + scene_file("count.toml", sizes + "count = 1000000000000\n").string() + "'",
@@ -80,6 +80,14 @@ TEST_CASE("Counts, sizes and containers are bounded and finite", "[regression]")
   check_refused("check --particle-diameter inf", "particles.sizes[0].diameter");
   check_refused("check --container-diameter 1e30", "container.diameter");
   check_refused("check --friction inf", "contact.particle_particle.friction");
+  // Bounds that keep the analysis and the pour finite.
+  check_refused("check --scene '" + scene_file("windows.toml", sizes + "[analysis]\nwindow_count = 1000000000\n").string() + "'",
+                "analysis.window_count");
+  check_refused("check --scene '" + scene_file("mc.toml", sizes + "[analysis]\nmc_points = 9223372036854775807\n").string() + "'",
+                "analysis.mc_points");
+  check_refused("check --scene '" + scene_file("bin.toml", sizes + "[analysis]\nprofile_bin = 1e-300\n").string() + "'",
+                "analysis.profile_bin");
+  check_refused("check --scene '" + scene_file("dt.toml", sizes + "[dem]\ndt = 1e-300\n").string() + "'", "dem.max_time");
 }
 
 TEST_CASE("Seeds and thread counts out of range are rejected, not wrapped", "[regression]") {
