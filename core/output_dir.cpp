@@ -192,24 +192,18 @@ void OutputDir::commit() {
   }
   const fs::path target = normalised(path_);
   std::error_code ec;
-  if (fs::exists(target, ec)) {
-    // Swap the stage and the previous output in one step, then drop the previous one (now the stage).
-    if (::renameat2(AT_FDCWD, stage_.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
-      // A file system without the exchange: move the old output aside first.
-      const fs::path old = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-      fs::rename(target, old);
-      fs::rename(stage_, target);
-      fs::remove_all(old, ec);
-      committed_ = true;
-    }
-  } else {
+  if (!fs::exists(target, ec)) {
     fs::rename(stage_, target);
-    committed_ = true;
+  } else if (::renameat2(AT_FDCWD, stage_.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+    fs::remove_all(stage_, ec);  // the stage's name now holds the previous output
+  } else {
+    // A file system without the exchange: the previous output moves aside first.
+    const fs::path old = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+    fs::rename(target, old);
+    fs::rename(stage_, target);
+    fs::remove_all(old, ec);
   }
-  if (!committed_) {
-    fs::remove_all(stage_, ec);  // the previous output, swapped out
-    committed_ = true;
-  }
+  committed_ = true;
   for (int k = 0; k < kSlots; ++k)
     if (stage_ready[k] && stage_ == stage_paths[k]) unregister_stage(k);
 }
