@@ -1,5 +1,6 @@
 #include "app/pack_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
@@ -175,7 +176,9 @@ PackRun pack_and_analyse(const Scene& scene, const std::string& method, int thre
 std::vector<std::string> notes_for_method(const std::vector<Note>& notes, const std::string& method) {
   std::vector<std::string> kept;
   for (const Note& note : notes)
-    if (note.method.empty() || note.method == method || method == "input") kept.push_back(note.text);
+    if (note.methods.empty() || method == "input" ||
+        std::find(note.methods.begin(), note.methods.end(), method) != note.methods.end())
+      kept.push_back(note.text);
   return kept;
 }
 

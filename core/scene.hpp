@@ -118,14 +118,15 @@ struct AnalysisParameters {
   bool exclude_inaccessible = true;  // drop cells no particle fits into from the bulk figure
 };
 
-// A note of resolution: what it assumed that the user did not say, or a warning, and the packing method
-// it concerns (empty: every run; "dem": the DEM pour's time step and insertion slab, which a drop run
-// never uses).
+// A note of resolution: what it assumed that the user did not say, or a warning, and the packing
+// methods it concerns (empty: every run; the DEM time step concerns dem alone, the insertion slab dem
+// and rigid, which pour alike).
 struct Note {
   std::string text;
-  std::string method;
-  Note(std::string note_text, std::string for_method = {}) : text(std::move(note_text)), method(std::move(for_method)) {}
-  bool operator==(const Note& o) const { return text == o.text && method == o.method; }
+  std::vector<std::string> methods;
+  Note(std::string note_text, std::vector<std::string> for_methods = {})
+      : text(std::move(note_text)), methods(std::move(for_methods)) {}
+  bool operator==(const Note& o) const { return text == o.text && methods == o.methods; }
 };
 
 // The texts of notes, in order.

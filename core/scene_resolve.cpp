@@ -212,13 +212,13 @@ void resolve_dem(Scene& s) {
     d.dt = d.rayleigh_fraction * t_rayleigh;
     s.assumptions.push_back({"dem.dt = " + num(d.rayleigh_fraction) + " x Rayleigh time of the smallest particle = " +
                                  num(d.dt) + " s",
-                             "dem"});
+                             {"dem"}});
   }
   if (d.max_time / d.dt > kMaxDemSteps)
     throw InputError("dem.max_time", num(d.max_time) + " s at dem.dt = " + num(d.dt) + " s is more than " +
                                          num(kMaxDemSteps) + " time steps");
   if (d.dt > 0.2 * t_rayleigh)
-    s.warnings.push_back({"dem.dt = " + num(d.dt) + " s exceeds 0.2 x Rayleigh time (" + num(0.2 * t_rayleigh) + " s)", "dem"});
+    s.warnings.push_back({"dem.dt = " + num(d.dt) + " s exceeds 0.2 x Rayleigh time (" + num(0.2 * t_rayleigh) + " s)", {"dem"}});
   if (d.skin == 0) d.skin = 0.25 * d_min;
 
   // The automatic rain slab needs the expected bed height: resolve() in geometry/scene_plan sets it.
@@ -267,8 +267,9 @@ Scene resolve_values(Scene s) {
   if (drop.max_events_per_sphere < 1) throw InputError("drop.max_events_per_sphere", "must be at least 1");
   if (drop.max_redrops < 0) throw InputError("drop.max_redrops", "must not be negative");
   if (drop.release_height_given)
-    s.warnings.push_back("drop.release_height has no effect: a drop sphere starts just above whatever it can meet "
-                         "(without inertia the starting height does not change the packing)");
+    s.warnings.push_back({"drop.release_height has no effect: a drop sphere starts just above whatever it can meet "
+                          "(without inertia the starting height does not change the packing)",
+                          {"drop"}});
 
   const RigidParameters& rigid = s.rigid;
   require_non_negative("rigid.dt", rigid.dt, " s");

@@ -75,7 +75,7 @@ void resolve_dem_slab(Scene& s, const ScenePlan& plan) {
   if (auto_slab && d.pouring == DemParameters::Pouring::cloud) {
     s.assumptions.push_back({"dem cloud: every particle is inserted at once into a dilute slab from the floor up, "
                              "sized by the packer for the pool (the run reports the slab)",
-                             "dem"});
+                             {"dem", "rigid"}});
     return;
   }
   if (auto_slab) {
@@ -87,11 +87,11 @@ void resolve_dem_slab(Scene& s, const ScenePlan& plan) {
       d.insertion_z_min = std::max(d_max, d.insertion_z_max - 2 * d_max);
       s.warnings.push_back({"container.height " + num(H) + " m leaves little room above the expected bed (" + num(bed) +
                                 " m) for pouring",
-                            "dem"});
+                            {"dem", "rigid"}});
     }
     s.assumptions.push_back({"dem insertion region z in [" + num(d.insertion_z_min) + ", " + num(d.insertion_z_max) +
                                  "] m, above the expected bed height " + num(bed) + " m",
-                             "dem"});
+                             {"dem", "rigid"}});
   }
   if (!(d.insertion_z_min < d.insertion_z_max))
     throw InputError("dem.insertion_z_max", "must exceed dem.insertion_z_min (" + num(d.insertion_z_min) + " m)");

@@ -124,7 +124,9 @@ TEST_CASE("drop.release_height of older files is accepted, has no effect and say
   // The same scene as without the key, one warning more, and the echo no longer has it.
   CHECK(inputs(resolved) == inputs(without));
   REQUIRE(resolved.warnings.size() == without.warnings.size() + 1);
-  CHECK_THAT(resolved.warnings.back(), Catch::Contains("drop.release_height has no effect"));
+  bool warned = false;
+  for (const Note& w : resolved.warnings) warned |= w.text.find("drop.release_height has no effect") != std::string::npos;
+  CHECK(warned);
   CHECK_THAT(current, !Catch::Contains("release_height"));
   // Still read as a length.
   CHECK_THAT(error_of("[drop]\nrelease_height = \"high\"\n"), Catch::Contains("drop.release_height"));

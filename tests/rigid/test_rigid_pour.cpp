@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/scene_resolve.hpp"
+#include "geometry/scene_plan.hpp"
 #include "core/size_distribution.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/rigid/rigid_packer.hpp"
