@@ -118,6 +118,24 @@ struct AnalysisParameters {
   bool exclude_inaccessible = true;  // drop cells no particle fits into from the bulk figure
 };
 
+// A note of resolution: what it assumed that the user did not say, or a warning, and the packing
+// methods it concerns (empty: every run; the DEM time step concerns dem alone, the insertion slab dem
+// and rigid, which pour alike).
+struct Note {
+  std::string text;
+  std::vector<std::string> methods;
+  Note(std::string note_text, std::vector<std::string> for_methods = {})
+      : text(std::move(note_text)), methods(std::move(for_methods)) {}
+  bool operator==(const Note& o) const { return text == o.text && methods == o.methods; }
+};
+
+// The texts of notes, in order.
+inline std::vector<std::string> note_texts(const std::vector<Note>& notes) {
+  std::vector<std::string> texts;
+  for (const Note& n : notes) texts.push_back(n.text);
+  return texts;
+}
+
 struct Scene {
   std::string name = "default";
   Container container;
@@ -134,8 +152,8 @@ struct Scene {
   RigidParameters rigid;
   AnalysisParameters analysis;
   std::uint64_t seed = 1;
-  std::vector<std::string> assumptions;  // what resolution assumed that the user did not say
-  std::vector<std::string> warnings;     // valid but suspicious (cells no particle fits into, large dt)
+  std::vector<Note> assumptions;  // what resolution assumed that the user did not say
+  std::vector<Note> warnings;     // valid but suspicious (cells no particle fits into, large dt)
 };
 
 }  // namespace packbed

@@ -35,6 +35,9 @@
 
 namespace packbed {
 
+// The bed span starts this many mean diameters above the floor (the floor's ordering is left out).
+inline constexpr double floor_margin_diameters = 3.0;
+
 // Which stages run. Levelling, cells, windows, exact solids and correlations always do (they are
 // cheap and every table needs them); the rest on request.
 struct AnalysisOptions {
