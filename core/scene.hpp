@@ -98,9 +98,12 @@ struct DropParameters {
 // settings. 0 = chosen by the packer from the scene, and reported as assumed.
 struct RigidParameters {
   double dt = 0.0;               // [s]; 0 = step_fraction x r_min / largest fall speed
-  double step_fraction = 0.05;   // largest distance a sphere moves in a step, over the smallest radius
-  int max_sweeps = 50;           // Gauss-Seidel sweeps per step, at most
-  double sweep_tolerance = 1e-3; // sweeps stop when no impulse changes by more than this x m g dt
+  // Defaults: on a 3,000-sphere pour (60 mm, one tube) step_fraction 0.05 with 50 sweeps to 1e-3
+  // gave porosity 0.4102, 20 sweeps to 1e-2 0.4095, and these 0.4070 (window std 0.003-0.004, one
+  // seed each) at a quarter of the cost; see bench/README.md "rigid".
+  double step_fraction = 0.1;    // largest distance a sphere moves in a step, over the smallest radius
+  int max_sweeps = 20;           // Gauss-Seidel sweeps per step, at most
+  double sweep_tolerance = 1e-2; // sweeps stop when no impulse changes by more than this x m g dt
   bool sleeping = true;          // spheres at rest become obstacles until touched
   double sleep_speed = 0.0;      // [m/s]; 0 = 0.01 x sqrt(g d_min)
   double sleep_time = 0.0;       // [s]; 0 = 2 x sqrt(d_max / g)

@@ -17,7 +17,7 @@ namespace {
 constexpr int kAttempts = 1000;
 // The final projection: overlaps below this fraction of the radius are left (as in a drop bed).
 constexpr double kFinalOverlapRel = 1e-9;
-constexpr int kFinalSweeps = 2000;
+constexpr int kFinalSweeps = 5000;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -145,10 +145,11 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
                           " spheres in the slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) + " m");
   bool insertion_done = !rain;
   const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / dt));
-  // The pour has settled when every sphere sleeps, or when the fastest awake sphere has stayed below
-  // the scene's settle speed (dem.settle_max_velocity, the DEM pour's criterion) for sleep_time: a
-  // sphere rolling on a flat floor keeps its energy (no rolling resistance) and never sleeps.
-  const double settle_speed = pour.settle_max_velocity;
+  // The pour has settled when every sphere sleeps, or when no awake sphere has been fast enough to
+  // wake another (wake_speed) for sleep_time: what is still awake then are rattlers rolling in their
+  // cages (no rolling resistance, so a sphere on a flat floor keeps rolling), which cannot change
+  // the sleeping bed. They are counted in the report.
+  const double settle_speed = world.settings().wake_speed;
   double quiet_since = -1.0;
   for (std::int64_t s = 0; s < max_steps; ++s) {
     if (!insertion_done && s % batch_steps == 0) {

@@ -3,8 +3,8 @@
 // scene's [dem] pouring, slab, rate and initial velocity) and fall under gravity; contacts are hard
 // (impulses with Coulomb friction and Newton restitution, see rigid_world.hpp), so the time step is
 // set by how far a sphere moves per step, not by a contact stiffness, and spheres at rest sleep.
-// The pour ends when it has settled (every sphere asleep, or none faster than the DEM pour's settle
-// speed for the sleep time) or at rigid.max_time; overlaps left by the solver are then
+// The pour ends when it has settled (every sphere asleep, or none awake fast enough to wake another
+// for the sleep time) or at rigid.max_time; overlaps left by the solver are then
 // projected away, so the packing is overlap-free to 1e-9 of the radius like a drop bed.
 #include <cstdint>
 #include <string>
@@ -29,7 +29,7 @@ struct RigidStats {
   double max_overlap_rel_run = 0.0;     // largest overlap / radius left after a step, during the pour
   double final_max_overlap_rel = 0.0;   // in the returned packing
   double final_kinetic_energy = 0.0;    // [J] before the final overlap removal
-  // Every sphere asleep, or none faster than dem.settle_max_velocity for sleep_time, before
+  // Every sphere asleep, or none awake faster than the wake speed for sleep_time, before
   // rigid.max_time.
   bool settled = false;
   double sleep_speed = 0.0, sleep_time = 0.0, wake_speed = 0.0, bounce_threshold = 0.0;

@@ -53,6 +53,7 @@ int World::add(const Vec3& x, const Vec3& v, double radius, double density) {
   inv_mass_.push_back(1.0 / mass);
   awake_.push_back(1);
   still_time_.push_back(0.0);
+  anchor_.push_back(x);
   ++awake_count_;
   r_max_ = std::max(r_max_, radius);
   const double weight_impulse = mass * settings_.gravity.norm() * settings_.dt;
@@ -64,6 +65,7 @@ void World::set_awake(int i, bool awake) {
   if ((awake_[i] != 0) == awake) return;
   awake_[i] = awake ? 1 : 0;
   still_time_[i] = 0.0;
+  anchor_[i] = x_[i];
   if (awake) {
     ++awake_count_;
     ++counters_.wakes;
@@ -279,15 +281,18 @@ void World::project_overlaps(int sweeps, double tolerance_rel) {
         const Vec3 d = x_[a] - x_[b];
         const double dist = d.norm();
         const double overlap = r_[a] + r_[b] - dist;
-        if (overlap <= tolerance_rel * std::min(r_[a], r_[b]) || dist == 0) continue;
+        const double clearance = tolerance_rel * std::min(r_[a], r_[b]);
+        if (overlap <= clearance || dist == 0) continue;
+        // Out to a gap of half the tolerance: a push to exactly touching is undone by round-off.
         const Vec3 n = d / dist;
-        x_[a] += (wa / (wa + wb)) * overlap * n;
-        x_[b] -= (wb / (wa + wb)) * overlap * n;
+        const double push = overlap + 0.5 * clearance;
+        x_[a] += (wa / (wa + wb)) * push * n;
+        x_[b] -= (wb / (wa + wb)) * push * n;
       } else {
         const WallPoint wp = closest_point(walls_.walls[-1 - c.b], x_[a]);
         const double overlap = r_[a] - wp.distance;
         if (overlap <= tolerance_rel * r_[a]) continue;
-        x_[a] += overlap * wp.normal;
+        x_[a] += (overlap + 0.5 * tolerance_rel * r_[a]) * wp.normal;
       }
       moved = true;
       ++counters_.projections;
@@ -296,6 +301,9 @@ void World::project_overlaps(int sweeps, double tolerance_rel) {
   }
 }
 
+// Still means the centre has stayed within sleep_speed x sleep_time of where it was when the
+// window began: a sphere jittering in place in a tight wedge (where the sweeps converge slowly) is
+// at rest, a sphere rolling away is not.
 void World::update_sleep() {
   if (!settings_.sleeping) return;
   std::vector<char> supported(size(), 0);
@@ -304,11 +312,16 @@ void World::update_sleep() {
       supported[c.a] = 1;
       if (c.b >= 0) supported[c.b] = 1;
     }
+  const double reach = settings_.sleep_speed * settings_.sleep_time;
   for (int i = 0; i < size(); ++i) {
     if (!awake_[i]) continue;
-    const bool still = v_[i].norm() < settings_.sleep_speed && w_[i].norm() * r_[i] < settings_.sleep_speed;
-    still_time_[i] = still ? still_time_[i] + settings_.dt : 0.0;
-    if (still && supported[i] && still_time_[i] >= settings_.sleep_time) set_awake(i, false);
+    if ((x_[i] - anchor_[i]).squaredNorm() > reach * reach) {
+      anchor_[i] = x_[i];
+      still_time_[i] = 0.0;
+      continue;
+    }
+    still_time_[i] += settings_.dt;
+    if (supported[i] && still_time_[i] >= settings_.sleep_time) set_awake(i, false);
   }
 }
 

@@ -11,7 +11,7 @@
 // unconverged sweeps is projected away without touching the velocities. Nothing is a spring, so
 // dt is limited by how far a sphere moves per step, not by a stiffness.
 //
-// Spheres at rest for sleep_time are put to sleep: they become immovable obstacles and cost
+// Spheres that stay in place for sleep_time are put to sleep: they become immovable obstacles and cost
 // nothing until an awake sphere moving faster than wake_speed touches them, or a sphere they rest
 // on starts to move. The deep bed of a pour is asleep, only the surface layer and the rain work.
 //
@@ -28,18 +28,20 @@ namespace packbed::rigid {
 struct WorldSettings {
   double dt = 1e-4;                   // [s]
   Vec3 gravity = Vec3(0, 0, -9.81);   // [m/s²]; tilt it to model an incline
-  int max_sweeps = 50;                // Gauss–Seidel sweeps per step, at most
+  int max_sweeps = 20;                // Gauss–Seidel sweeps per step, at most
   // Sweeps stop once no impulse changed by more than this fraction of the lightest sphere's weight
   // impulse m g dt in a whole sweep.
-  double sweep_tolerance = 1e-3;
+  double sweep_tolerance = 1e-2;
   double friction_pp = 0.19, friction_pw = 0.19;        // Coulomb mu
   double restitution_pp = 0.93, restitution_pw = 0.93;  // Newton e
   // Impacts approaching slower than this are perfectly inelastic [m/s]: a resting contact gains
   // g·dt of approach speed every step, which must not bounce.
   double bounce_threshold = 0.0;
   bool sleeping = true;
-  double sleep_speed = 1e-3;  // [m/s] below this (centre speed and |ω| r) a sphere counts as still
-  double sleep_time = 0.02;   // [s] still this long, and supported, it falls asleep
+  // A sphere whose centre stays within sleep_speed x sleep_time of one place for sleep_time, while
+  // it carries a load-bearing contact, falls asleep.
+  double sleep_speed = 1e-3;  // [m/s]
+  double sleep_time = 0.02;   // [s]
   double wake_speed = 0.01;   // [m/s] an awake sphere this fast wakes the sleeping spheres it touches
 };
 
@@ -131,6 +133,7 @@ class World {
   std::vector<double> r_, inv_mass_;  // inv_mass_ of the sphere itself, asleep or not
   std::vector<char> awake_;
   std::vector<double> still_time_;
+  std::vector<Vec3> anchor_;  // where each awake sphere's current still window began
   int awake_count_ = 0;
   double r_max_ = 0.0, min_weight_impulse_ = 0.0;
   double time_ = 0.0;

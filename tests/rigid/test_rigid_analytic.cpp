@@ -105,6 +105,8 @@ TEST_CASE("rigid: a sphere dropped into the pocket of three touching spheres res
   // floor, the fourth on top at r + sqrt(4 r^2 - h^2), h the triangle's circumradius. A cylinder
   // touching the three holds them (free spheres would roll apart under the fourth).
   WorldSettings s = settings(5e-5, 0.5, 0.5);
+  s.max_sweeps = 500;  // the seat at convergence
+  s.sweep_tolerance = 1e-6;
   const double h = 2 * r / std::sqrt(3.0);
   WallSet cup;
   cup.radius = h + r;

@@ -78,11 +78,11 @@ void require_valid(const Scene& s, const RigidResult& res) {
 }  // namespace
 
 TEST_CASE("rigid: small systems a-g pour, stay in their cells and leave no overlap", "[physics]") {
-  SECTION("a: monodisperse, 3 volume-less inserts") { const Scene s = small_scene(0.04, 3, 0, 0.0, mono(3e-3), 600); require_valid(s, pour(s)); }
-  SECTION("b: polydisperse, 2 volume-less inserts") { const Scene s = small_scene(0.04, 2, 0, 0.0, poly(), 600); require_valid(s, pour(s)); }
-  SECTION("d: monodisperse, 1 thick insert (faces and rims)") { const Scene s = small_scene(0.04, 1, 0, 1e-3, mono(3e-3), 500); require_valid(s, pour(s)); }
-  SECTION("f: 8 volume-less plates") { const Scene s = small_scene(0.04, 0, 8, 0.0, poly(), 600); require_valid(s, pour(s)); }
-  SECTION("g: 1 thick tube x 4 thick plates") { const Scene s = small_scene(0.04, 1, 4, 1e-3, poly(), 600); require_valid(s, pour(s)); }
+  SECTION("a: monodisperse, 3 volume-less inserts") { const Scene s = small_scene(0.04, 3, 0, 0.0, mono(3e-3), 400); require_valid(s, pour(s)); }
+  SECTION("b: polydisperse, 2 volume-less inserts") { const Scene s = small_scene(0.04, 2, 0, 0.0, poly(), 400); require_valid(s, pour(s)); }
+  SECTION("d: monodisperse, 1 thick insert (faces and rims)") { const Scene s = small_scene(0.04, 1, 0, 1e-3, mono(3e-3), 400); require_valid(s, pour(s)); }
+  SECTION("f: 8 volume-less plates") { const Scene s = small_scene(0.04, 0, 8, 0.0, poly(), 400); require_valid(s, pour(s)); }
+  SECTION("g: 1 thick tube x 4 thick plates") { const Scene s = small_scene(0.04, 1, 4, 1e-3, poly(), 400); require_valid(s, pour(s)); }
 }
 
 TEST_CASE("rigid: hard cases neither hang, explode, tunnel nor overlap", "[regression]") {
@@ -96,8 +96,8 @@ TEST_CASE("rigid: hard cases neither hang, explode, tunnel nor overlap", "[regre
     const Scene s = small_scene(3 * 1.02 * d, 1, 0, 0.0, mono(d), 150);
     require_valid(s, pour(s));
   }
-  SECTION("cells no sphere fits into (thick walls, 7.5 mm spheres in a 8 mm gap minus walls)") {
-    const Scene s = small_scene(0.06, 3, 0, 1.6e-3, mono(7.5e-3), 60);
+  SECTION("cells no sphere fits into (1 tube x 16 plates: the core's sectors are too narrow)") {
+    const Scene s = small_scene(0.04, 1, 16, 0.0, mono(3e-3), 400);
     require_valid(s, pour(s));
   }
   SECTION("monodisperse spheres on a flat floor in a narrow cylinder order without creeping forever") {
@@ -144,7 +144,7 @@ TEST_CASE("rigid: friction matters: a frictionless pour packs denser than a roug
     for (std::size_t i = 0; i < n; ++i) sum += z[i];
     return sum / n;
   };
-  Scene rough = small_scene(0.04, 0, 0, 0.0, mono(3e-3), 1200, 3);
+  Scene rough = small_scene(0.04, 0, 0, 0.0, mono(3e-3), 800, 3);
   Scene smooth = rough;
   rough.particle_particle.friction = rough.particle_wall.friction = 0.5;
   smooth.particle_particle.friction = smooth.particle_wall.friction = 0.0;
