@@ -205,8 +205,7 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / st.dt_s));
   st.settled = step_until_settled(stepper, prm, max_steps, prm.max_time, progress, [&](std::int64_t s) {
     if (!insertion_done && s % batch_steps == 0) {
-      const double target = prm.insertion_rate * (batches + 1) * batch_steps * st.dt_s;
-      const std::size_t want = std::min(radii.size(), static_cast<std::size_t>(std::ceil(target)));
+      const std::size_t want = pour::rain_count_due(prm, batches, batch_steps, st.dt_s, radii.size());
       if (want > next) insert(want - next);
       ++batches;
       insertion_done = next == radii.size();

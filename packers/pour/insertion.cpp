@@ -32,6 +32,12 @@ double rain_batch_time(const DemParameters& prm, const InsertionSlab& slab) {
                          : slab_height / std::max(v0, 1e-3);
 }
 
+std::size_t rain_count_due(const DemParameters& prm, std::int64_t batch, std::int64_t batch_steps, double dt,
+                           std::size_t pool) {
+  const double target = prm.insertion_rate * double(batch + 1) * double(batch_steps) * dt;
+  return std::min(pool, static_cast<std::size_t>(std::ceil(target)));
+}
+
 std::vector<Vec3> place_spheres(const WallSet& walls, const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius,
                                 int n, const std::vector<double>& radii, std::size_t first, std::size_t count,
                                 const InsertionSlab& slab, Rng& rng, int attempts) {

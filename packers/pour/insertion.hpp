@@ -31,6 +31,11 @@ inline constexpr double kCloudPackingFraction = 0.15;
 // batch k (k = 0, 1, ...), up to insertion_rate x (k + 1) x that time spheres in all.
 double rain_batch_time(const DemParameters& pour, const InsertionSlab& slab);
 
+// How many spheres of a pool of `pool` the rain has inserted in all once batch k (0, 1, ...) of
+// `batch_steps` steps of dt is in: insertion_rate x (k + 1) x batch_steps x dt, rounded up.
+std::size_t rain_count_due(const DemParameters& pour, std::int64_t batch, std::int64_t batch_steps, double dt,
+                           std::size_t pool);
+
 // Places radii[first], radii[first+1], ... in order until one cannot be placed in `attempts` tries
 // or `count` are placed (order kept, so the pool is consumed exactly as drawn). Existing spheres are
 // the first n columns of x / radius. Returns the accepted centres.

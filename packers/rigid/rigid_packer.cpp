@@ -153,8 +153,7 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
   double quiet_since = -1.0;
   for (std::int64_t s = 0; s < max_steps; ++s) {
     if (!insertion_done && s % batch_steps == 0) {
-      const double target = pour.insertion_rate * double(batches + 1) * double(batch_steps) * dt;
-      const std::size_t want = std::min(radii.size(), static_cast<std::size_t>(std::ceil(target)));
+      const std::size_t want = pour::rain_count_due(pour, batches, batch_steps, dt, radii.size());
       if (want > next) insert(want - next);
       ++batches;
       insertion_done = next == radii.size();

@@ -8,6 +8,7 @@
 
 #include "app/pack_run.hpp"
 #include "app/scene_options.hpp"
+#include "geometry/scene_plan.hpp"
 #include "geometry/wall_set.hpp"
 
 using namespace packbed;
@@ -29,13 +30,19 @@ std::vector<Design> paper_designs() {
   return out;
 }
 
-Scene design_scene(const Design& d, std::optional<std::int64_t> particles) {
+// The reduced beds are too short for the paper's 30 mm windows: window_height sets smaller ones
+// before the bed is checked against them.
+Scene design_scene(const Design& d, std::optional<std::int64_t> particles, std::optional<double> window_height = {}) {
   SceneOptions o;
   o.preset = d.preset;
   o.inserts = d.inserts;
   o.plates = d.plates;
   o.particles = particles;
-  return load_scene(o);
+  Scene raw = scene_from_options(o);
+  if (window_height) raw.analysis.window_height = *window_height;
+  Scene s = resolve(raw);
+  check_bed_fits_windows(s);
+  return s;
 }
 
 // The level as it was before cells had levels of their own: the lowest top of the non-empty columns
@@ -89,8 +96,7 @@ void check_levelled(const Scene& scene, const PackRun& run) {
 int check_designs(const std::vector<Design>& designs) {
   int failed_before = 0;
   for (const Design& d : designs) {
-    Scene scene = design_scene(d, 12000);
-    scene.analysis.window_height = 0.005;
+    const Scene scene = design_scene(d, 12000, 0.005);
     INFO("preset " << d.preset << ", inserts " << d.inserts.value_or(-1) << ", plates " << d.plates.value_or(-1));
     const PackRun run = pack_and_analyse(scene, "drop", 1, nullptr, table_analysis());
     check_levelled(scene, run);
@@ -127,8 +133,7 @@ TEST_CASE("levelling: g with 3 inserts and 16 plates at the default 40,000 spher
 }
 
 TEST_CASE("levelling: g with 6 inserts and 16 plates at 8,000 spheres (drop)", "[regression]") {
-  Scene scene = design_scene({"g", 6, 16}, 8000);
-  scene.analysis.window_height = 0.005;
+  const Scene scene = design_scene({"g", 6, 16}, 8000, 0.005);
   const PackRun run = pack_and_analyse(scene, "drop", 1, nullptr, table_analysis());
   check_levelled(scene, run);
   // No cell is slow here (the central wedges admit no particle, the next sectors every size), but the

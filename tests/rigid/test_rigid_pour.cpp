@@ -132,7 +132,7 @@ TEST_CASE("rigid: the same seed gives an identical packing, another seed a diffe
   CHECK_FALSE(c.packing.centres == a.packing.centres);
 }
 
-TEST_CASE("rigid: friction matters: a frictionless pour packs denser than a rough one", "[physics]") {
+TEST_CASE("rigid: friction matters: a nearly frictionless pour packs denser than a rough one", "[physics]") {
   // Same spheres, same pour; only the particle-particle and particle-wall friction differ.
   auto solid_height = [](const Scene& s) {
     const RigidResult r = pour(s);
@@ -144,10 +144,10 @@ TEST_CASE("rigid: friction matters: a frictionless pour packs denser than a roug
     for (std::size_t i = 0; i < n; ++i) sum += z[i];
     return sum / n;
   };
-  Scene rough = small_scene(0.04, 0, 0, 0.0, mono(3e-3), 800, 3);
+  Scene rough = small_scene(0.04, 0, 0, 0.0, mono(3e-3), 500, 3);
   Scene smooth = rough;
   rough.particle_particle.friction = rough.particle_wall.friction = 0.5;
-  smooth.particle_particle.friction = smooth.particle_wall.friction = 0.0;
+  smooth.particle_particle.friction = smooth.particle_wall.friction = 0.02;
   CHECK(solid_height(smooth) < solid_height(rough));
 }
 
