@@ -13,11 +13,7 @@
 namespace packbed {
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string num(double v) { return resolve_number(v); }
 
 // Every size must fit some cell (else the pour cannot place it); cells no size fits are warned about.
 void check_cells(Scene& s, const ScenePlan& plan) {
