@@ -98,9 +98,10 @@ struct DropParameters {
 // settings. 0 = chosen by the packer from the scene, and reported as assumed.
 struct RigidParameters {
   double dt = 0.0;               // [s]; 0 = step_fraction x r_min / largest fall speed
-  // Defaults: on a 3,000-sphere pour (60 mm, one tube) step_fraction 0.05 with 50 sweeps to 1e-3
-  // gave porosity 0.4102, 20 sweeps to 1e-2 0.4095, and these 0.4070 (window std 0.003-0.004, one
-  // seed each) at a quarter of the cost; see bench/README.md "rigid".
+  // Default step: on a 5,000-sphere pour (60 mm, one tube) 0.1 gave porosity 0.4078 +- 0.0004 (s.e.,
+  // 4 seeds), 0.3 0.4085 and 0.5 0.4086 (2 seeds each) in a third and a fifth of the steps, but at
+  // 0.2 and above small pours in narrow cells no longer settle within max_time and friction matters
+  // less (tests/rigid); see bench/README.md "rigid".
   double step_fraction = 0.1;    // largest distance a sphere moves in a step, over the smallest radius
   int max_sweeps = 20;           // Gauss-Seidel sweeps per step, at most
   double sweep_tolerance = 1e-2; // sweeps stop when no impulse changes by more than this x m g dt
@@ -109,6 +110,9 @@ struct RigidParameters {
   double sleep_time = 0.0;       // [s]; 0 = 2 x sqrt(d_max / g)
   double wake_speed = 0.0;       // [m/s]; 0 = 10 x sleep_speed
   double max_time = 3.0;         // [s] physical time limit
+  // Spheres awake for more than ten sleep times (rattlers, rollers) do not hold up the end of the
+  // pour while they are no more than this fraction of the bed (at least one).
+  double settle_awake_fraction = 0.01;
 };
 
 struct AnalysisParameters {

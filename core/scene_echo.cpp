@@ -116,7 +116,8 @@ std::string to_toml(const Scene& s) {
     << "\nstep_fraction = " << format_double(r.step_fraction) << "\nmax_sweeps = " << r.max_sweeps
     << "\nsweep_tolerance = " << format_double(r.sweep_tolerance) << "\nsleeping = " << (r.sleeping ? "true" : "false")
     << "\nsleep_speed = " << format_double(r.sleep_speed) << "\nsleep_time = " << format_double(r.sleep_time)
-    << "\nwake_speed = " << format_double(r.wake_speed) << "\nmax_time = " << format_double(r.max_time) << "\n";
+    << "\nwake_speed = " << format_double(r.wake_speed) << "\nmax_time = " << format_double(r.max_time)
+    << "\nsettle_awake_fraction = " << format_double(r.settle_awake_fraction) << "\n";
 
   const AnalysisParameters& a = s.analysis;
   o << "\n[analysis]\nporosity_method = \"" << porosity_method_name(a.porosity_method)
@@ -166,7 +167,8 @@ nlohmann::json to_json(const Scene& s) {
        {{"dt", s.rigid.dt}, {"step_fraction", s.rigid.step_fraction}, {"max_sweeps", s.rigid.max_sweeps},
         {"sweep_tolerance", s.rigid.sweep_tolerance}, {"sleeping", s.rigid.sleeping},
         {"sleep_speed", s.rigid.sleep_speed}, {"sleep_time", s.rigid.sleep_time},
-        {"wake_speed", s.rigid.wake_speed}, {"max_time", s.rigid.max_time}}},
+        {"wake_speed", s.rigid.wake_speed}, {"max_time", s.rigid.max_time},
+        {"settle_awake_fraction", s.rigid.settle_awake_fraction}}},
       {"analysis",
        {{"porosity_method", porosity_method_name(a.porosity_method)}, {"window_height", a.window_height},
         {"window_count", a.window_count}, {"mc_points", a.mc_points}, {"profile_bin", a.profile_bin},

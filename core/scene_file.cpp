@@ -217,7 +217,7 @@ void read_drop(const Section& s, DropParameters& d) {
 
 void read_rigid(const Section& s, RigidParameters& r) {
   s.only({"dt", "step_fraction", "max_sweeps", "sweep_tolerance", "sleeping", "sleep_speed", "sleep_time",
-          "wake_speed", "max_time"});
+          "wake_speed", "max_time", "settle_awake_fraction"});
   s.number("dt", r.dt);
   s.number("step_fraction", r.step_fraction);
   s.integer("max_sweeps", r.max_sweeps);
@@ -227,6 +227,7 @@ void read_rigid(const Section& s, RigidParameters& r) {
   s.number("sleep_time", r.sleep_time);
   s.number("wake_speed", r.wake_speed);
   s.number("max_time", r.max_time);
+  s.number("settle_awake_fraction", r.settle_awake_fraction);
 }
 
 void read_analysis(const Section& s, AnalysisParameters& a) {

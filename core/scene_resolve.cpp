@@ -278,6 +278,8 @@ Scene resolve_values(Scene s) {
   require_non_negative("rigid.sleep_time", rigid.sleep_time, " s");
   require_non_negative("rigid.wake_speed", rigid.wake_speed, " m/s");
   require_positive("rigid.max_time", rigid.max_time, " s");
+  if (!(rigid.settle_awake_fraction >= 0 && rigid.settle_awake_fraction < 1))
+    throw InputError("rigid.settle_awake_fraction", "must be in [0, 1)");
 
   AnalysisParameters& an = s.analysis;
   require_positive("analysis.window_height", an.window_height);

@@ -28,7 +28,8 @@ std::string fmt(double v) {
 
 // The numerical settings of the pour: the scene's where it gives them, else derived from the
 // sphere sizes and the fastest fall the pour can produce (each reported as assumed).
-rigid::WorldSettings world_settings(const Scene& scene, double r_min, double r_max, double top_z, RigidStats& st) {
+rigid::WorldSettings world_settings(const Scene& scene, double r_min, double r_max, double top_z, int threads,
+                                    RigidStats& st) {
   const RigidParameters& prm = scene.rigid;
   const double g = scene.dem.gravity, v0 = scene.dem.initial_velocity;
   rigid::WorldSettings w;
@@ -39,6 +40,7 @@ rigid::WorldSettings world_settings(const Scene& scene, double r_min, double r_m
   if (prm.dt == 0)
     st.warnings.push_back("assumed: rigid.dt = " + fmt(w.dt) + " s (" + fmt(prm.step_fraction) +
                           " of the smallest radius at the fall speed " + fmt(fall_speed) + " m/s)");
+  w.threads = threads;
   w.max_sweeps = prm.max_sweeps;
   w.sweep_tolerance = prm.sweep_tolerance;
   w.friction_pp = scene.particle_particle.friction;
@@ -83,6 +85,8 @@ void collect(rigid::World& world, RigidResult& result) {
   st.unconverged_steps = c.unconverged_steps;
   st.mean_awake_fraction = c.steps > 0 && n > 0 ? double(c.awake_sphere_steps) / double(c.steps) / n : 0.0;
   st.mean_contacts_per_step = c.steps > 0 ? double(c.contact_steps) / double(c.steps) : 0.0;
+  st.mean_solves_per_contact = c.contact_steps > 0 ? double(c.contact_solves) / double(c.contact_steps) : 0.0;
+  st.threads_used = world.settings().threads;
   st.sleeps = c.sleeps;
   st.wakes = c.wakes;
   st.asleep_at_end = n - world.awake_count();
@@ -117,7 +121,7 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
   const bool rain = pour.pouring == DemParameters::Pouring::rain;
   // A resolved rain scene carries its slab; a cloud's is sized for the pool, as the DEM pour does.
   pour::InsertionSlab slab = pour::insertion_slab(scene, radii);
-  rigid::World world(walls, world_settings(scene, r_min, r_max, slab.z_max, st));
+  rigid::World world(walls, world_settings(scene, r_min, r_max, slab.z_max, threads, st));
   const double dt = world.settings().dt;
   Rng rng(scene.seed ^ 0x9e3779b97f4a7c15ULL);
 
@@ -145,11 +149,15 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
                           " spheres in the slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) + " m");
   bool insertion_done = !rain;
   const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / dt));
-  // The pour has settled when every sphere sleeps, or when no awake sphere has been fast enough to
-  // wake another (wake_speed) for sleep_time: what is still awake then are rattlers rolling in their
-  // cages (no rolling resistance, so a sphere on a flat floor keeps rolling), which cannot change
-  // the sleeping bed. They are counted in the report.
+  // The pour has settled when every sphere sleeps, or when for sleep_time no awake sphere has been
+  // fast enough to wake another (wake_speed), leaving aside spheres awake for more than ten sleep
+  // times as long as they are no more than settle_awake_fraction of the bed (at least one): those
+  // are rattlers in their cages and rollers (without rolling resistance a sphere on a flat floor or
+  // along a wall rolls on for seconds), which cannot change the sleeping bed. They are counted in
+  // the report.
   const double settle_speed = world.settings().wake_speed;
+  const double long_awake = 10 * st.sleep_time;
+  const int rollers_allowed = std::max<int>(1, static_cast<int>(prm.settle_awake_fraction * radii.size()));
   double quiet_since = -1.0;
   for (std::int64_t s = 0; s < max_steps; ++s) {
     if (!insertion_done && s % batch_steps == 0) {
@@ -164,7 +172,8 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
         st.settled = true;
         break;
       }
-      if (world.max_speed() < settle_speed) {
+      const rigid::World::Motion m = world.motion(settle_speed, long_awake);
+      if (m.fast == 0 && m.long_awake <= rollers_allowed) {
         if (quiet_since < 0) quiet_since = world.time();
         if (world.time() - quiet_since >= st.sleep_time) {
           st.settled = true;

@@ -24,6 +24,8 @@ struct RigidStats {
   std::int64_t unconverged_steps = 0;   // steps whose sweeps hit rigid.max_sweeps
   double mean_awake_fraction = 0.0;     // awake spheres per step over the spheres present at the end
   double mean_contacts_per_step = 0.0;
+  double mean_solves_per_contact = 0.0; // contact updates per step over contacts (sweeps skip converged ones)
+  int threads_used = 1;
   std::int64_t sleeps = 0, wakes = 0;
   std::int64_t asleep_at_end = 0;       // before the final overlap removal
   double max_overlap_rel_run = 0.0;     // largest overlap / radius left after a step, during the pour
@@ -42,8 +44,8 @@ struct RigidResult {
   RigidStats stats;
 };
 
-// The scene must be resolved. Serial (threads is accepted for a uniform interface and must be >= 1);
-// deterministic for a given seed.
+// The scene must be resolved. `threads` share the contact finding and the sweeps; the packing depends
+// on the seed only, not on the thread count.
 RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int threads,
                        const Progress& progress = {});
 

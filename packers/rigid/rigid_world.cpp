@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <omp.h>
+
 #include "geometry/wall.hpp"
 
 namespace packbed::rigid {
@@ -24,10 +26,15 @@ bool wall_within(const Wall& wall, const Vec3& x, double reach) {
     const Vec3& x;
     double reach;
     bool operator()(const Floor&) const { return x.z() < reach; }
-    bool operator()(const OuterWall& w) const { return w.radius - std::hypot(x.x(), x.y()) < reach; }
+    bool operator()(const OuterWall& w) const {
+      const double inner = std::max(0.0, w.radius - reach);
+      return x.x() * x.x() + x.y() * x.y() > inner * inner;
+    }
     bool operator()(const Tube& t) const {
-      const double rho = std::hypot(x.x(), x.y());
-      return x.z() < t.z_top + reach && rho > t.r_inner - reach && rho < t.r_outer + reach;
+      if (x.z() >= t.z_top + reach) return false;
+      const double rho2 = x.x() * x.x() + x.y() * x.y();
+      const double inner = std::max(0.0, t.r_inner - reach), outer = t.r_outer + reach;
+      return rho2 > inner * inner && rho2 < outer * outer;
     }
     bool operator()(const Plate& p) const {
       const double c = std::cos(p.angle), s = std::sin(p.angle);
@@ -46,21 +53,29 @@ World::World(WallSet walls, const WorldSettings& settings) : walls_(std::move(wa
 
 int World::add(const Vec3& x, const Vec3& v, double radius, double density) {
   const double mass = density * 4.0 / 3.0 * M_PI * radius * radius * radius;
+  const int i = size();
   x_.push_back(x);
   v_.push_back(v);
   w_.push_back(Vec3::Zero());
+  supported_.push_back(0);
+  solver_slot_.push_back(0);
   r_.push_back(radius);
   inv_mass_.push_back(1.0 / mass);
   awake_.push_back(1);
+  awake_ids_.push_back(i);
+  in_resting_.push_back(0);
+  pending_flag_.push_back(0);
   still_time_.push_back(0.0);
+  awake_since_.push_back(time_);
   anchor_.push_back(x);
   ++awake_count_;
   r_max_ = std::max(r_max_, radius);
   const double weight_impulse = mass * settings_.gravity.norm() * settings_.dt;
   min_weight_impulse_ = min_weight_impulse_ > 0 ? std::min(min_weight_impulse_, weight_impulse) : weight_impulse;
-  return size() - 1;
+  return i;
 }
 
+// Flags and counters only; the awake list is updated by the callers, in bulk.
 void World::set_awake(int i, bool awake) {
   if ((awake_[i] != 0) == awake) return;
   awake_[i] = awake ? 1 : 0;
@@ -69,70 +84,71 @@ void World::set_awake(int i, bool awake) {
   if (awake) {
     ++awake_count_;
     ++counters_.wakes;
+    awake_since_[i] = time_;
+    if (in_resting_[i]) {
+      in_resting_[i] = 0;
+      ++resting_stale_;
+    }
   } else {
     v_[i].setZero();
     w_[i].setZero();
     --awake_count_;
     ++counters_.sleeps;
+    if (!pending_flag_[i]) {
+      pending_flag_[i] = 1;
+      pending_.push_back(i);
+    }
   }
 }
 
-void World::build_grid() {
-  const int n = size();
-  double v_max = 0.0;
-  Vec3 lo = Vec3::Constant(0.0), hi = Vec3::Constant(0.0);
-  if (n > 0) lo = hi = x_[0];
-  for (int i = 0; i < n; ++i) {
-    lo = lo.cwiseMin(x_[i]);
-    hi = hi.cwiseMax(x_[i]);
-    if (awake_[i]) v_max = std::max(v_max, v_[i].norm());
-  }
-  // Wide enough that every pair that can touch within the step is in adjacent cells.
-  const double dt = settings_.dt;
-  const double reach = 2 * r_max_ * (1 + kSlopRel) + 2 * (v_max + settings_.gravity.norm() * dt) * dt;
-  double count[3];
-  for (int k = 0; k < 3; ++k) count[k] = std::max(1.0, std::floor((hi[k] - lo[k]) / reach));
-  // A sphere flown far away widens the cells instead of allocating an enormous grid.
-  const double max_cells = 4.0 * n + 64.0;
-  while (count[0] * count[1] * count[2] > max_cells) {
-    const int k = static_cast<int>(std::max_element(count, count + 3) - count);
-    count[k] = std::max(1.0, std::floor(count[k] / 2));
-  }
-  grid_lo_ = lo;
-  grid_cell_ = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    grid_dims_[k] = static_cast<int>(count[k]);
-    grid_cell_ = std::max(grid_cell_, (hi[k] - lo[k]) / grid_dims_[k]);
-  }
-  grid_cell_ = std::max(grid_cell_, reach);
-  const int cells = grid_dims_[0] * grid_dims_[1] * grid_dims_[2];
-  grid_start_.assign(cells + 1, 0);
-  grid_cell_of_.resize(n);
-  auto axis = [&](double v, int k) {
-    return std::clamp(static_cast<int>((v - grid_lo_[k]) / grid_cell_), 0, grid_dims_[k] - 1);
-  };
-  for (int i = 0; i < n; ++i) {
-    const int c = (axis(x_[i].z(), 2) * grid_dims_[1] + axis(x_[i].y(), 1)) * grid_dims_[0] + axis(x_[i].x(), 0);
-    grid_cell_of_[i] = c;
-    ++grid_start_[c + 1];
-  }
-  std::partial_sum(grid_start_.begin(), grid_start_.end(), grid_start_.begin());
-  grid_ids_.resize(n);
-  std::vector<std::int32_t> fill(grid_start_.begin(), grid_start_.end() - 1);
-  for (int i = 0; i < n; ++i) grid_ids_[fill[grid_cell_of_[i]]++] = i;
+double World::reach(double r, double v, double v_max) const {
+  return r + r_max_ + (v + v_max) * settings_.dt + kSlopRel * r;
 }
 
+// The resting list is rebuilt when a tenth of it has changed (or the largest sphere has grown,
+// which changes the cell size); the moving list every step.
+void World::refresh_bins() {
+  const int changed = static_cast<int>(pending_.size()) + resting_stale_;
+  if (r_max_ != bins_r_max_ || changed > resting_count_ / 10 + 256) {
+    std::vector<std::int32_t> resting;
+    Vec3 lo = x_.empty() ? Vec3::Zero() : x_[0], hi = lo;
+    for (int i = 0; i < size(); ++i) {
+      lo = lo.cwiseMin(x_[i]);
+      hi = hi.cwiseMax(x_[i]);
+      in_resting_[i] = awake_[i] ? 0 : 1;
+      pending_flag_[i] = 0;
+      if (!awake_[i]) resting.push_back(i);
+    }
+    pending_.clear();
+    resting_count_ = static_cast<int>(resting.size());
+    resting_stale_ = 0;
+    bins_r_max_ = r_max_;
+    bins_.rebuild(lo, hi, 2 * r_max_ * (1 + kSlopRel), 4.0 * size() + 64.0, resting, x_, r_);
+  }
+  rebuild_moving();
+}
+
+void World::rebuild_moving() {
+  moving_ids_.assign(awake_ids_.begin(), awake_ids_.end());
+  for (std::int32_t i : pending_)
+    if (!awake_[i]) moving_ids_.push_back(i);
+  bins_.set_moving(moving_ids_, x_, r_);
+}
+
+// f(id, squared centre distance) for every sphere but the query's own whose centre lies within
+// `reach` of x.
 template <class F>
-void World::for_each_near(const Vec3& x, F&& f) const {
-  int c[3];
-  for (int k = 0; k < 3; ++k)
-    c[k] = std::clamp(static_cast<int>((x[k] - grid_lo_[k]) / grid_cell_), 0, grid_dims_[k] - 1);
-  for (int k2 = std::max(0, c[2] - 1); k2 <= std::min(grid_dims_[2] - 1, c[2] + 1); ++k2)
-    for (int k1 = std::max(0, c[1] - 1); k1 <= std::min(grid_dims_[1] - 1, c[1] + 1); ++k1)
-      for (int k0 = std::max(0, c[0] - 1); k0 <= std::min(grid_dims_[0] - 1, c[0] + 1); ++k0) {
-        const int cell = (k2 * grid_dims_[1] + k1) * grid_dims_[0] + k0;
-        for (std::int32_t e = grid_start_[cell]; e < grid_start_[cell + 1]; ++e) f(grid_ids_[e]);
-      }
+void World::for_each_near(const Vec3& x, double reach, F&& f) const {
+  const double reach2 = reach * reach;
+  auto visit = [&](const SphereBins::Entry& e) {
+    const double dx = x.x() - e.x, dy = x.y() - e.y, dz = x.z() - e.z;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 < reach2) f(e.id, d2);
+  };
+  bins_.for_each_resting(x, reach, [&](const SphereBins::Entry& e) {
+    if (in_resting_[e.id]) visit(e);
+  });
+  bins_.for_each_moving(x, reach, visit);
 }
 
 // A moving sphere wakes the sleeping spheres it is about to touch when it is fast (an impact), and
@@ -140,31 +156,59 @@ void World::for_each_near(const Vec3& x, F&& f) const {
 void World::wake_touched() {
   if (!settings_.sleeping || awake_count_ == size()) return;
   const double dt = settings_.dt;
-  std::vector<int> to_wake;
-  for (int i = 0; i < size(); ++i) {
-    if (!awake_[i]) continue;
+  auto wake_near = [&](std::int32_t i, std::vector<std::int32_t>& to_wake) {
     const double speed = std::max(v_[i].norm(), w_[i].norm() * r_[i]);
-    if (speed <= settings_.sleep_speed) continue;
+    if (speed <= settings_.sleep_speed) return;
     const bool impact = speed > settings_.wake_speed;
-    for_each_near(x_[i], [&](std::int32_t j) {
+    const double slop = kSlopRel * r_[i];
+    for_each_near(x_[i], reach(r_[i], speed, 0.0), [&](std::int32_t j, double d2) {
       if (awake_[j]) return;
       if (!impact && x_[j].z() <= x_[i].z()) return;
-      const double gap = (x_[i] - x_[j]).norm() - r_[i] - r_[j];
-      if (gap < speed * dt + kSlopRel * r_[i]) to_wake.push_back(j);
+      const double touch = r_[i] + r_[j] + speed * dt + slop;
+      if (d2 < touch * touch) to_wake.push_back(j);
     });
+  };
+  std::vector<std::int32_t> to_wake;
+  for_awake_in_parallel(wake_near, to_wake);
+  if (to_wake.empty()) return;
+  for (std::int32_t j : to_wake)
+    if (!awake_[j]) {
+      set_awake(j, true);
+      awake_ids_.push_back(j);
+    }
+  std::sort(awake_ids_.begin(), awake_ids_.end());
+  rebuild_moving();
+}
+
+// f(i, out) for every awake sphere i, in blocks of consecutive awake spheres per thread; the blocks'
+// outputs are joined in order, so the result does not depend on the thread count.
+template <class T, class F>
+void World::for_awake_in_parallel(F&& f, std::vector<T>& out) const {
+  const int n = static_cast<int>(awake_ids_.size());
+  const int threads = n >= 256 ? std::max(1, settings_.threads) : 1;
+  if (threads == 1) {
+    for (std::int32_t i : awake_ids_) f(i, out);
+    return;
   }
-  for (int j : to_wake) set_awake(j, true);
+  std::vector<std::vector<T>> parts(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    // Filled apart from the other threads' vectors (their headers share cache lines).
+    const int t = omp_get_thread_num();
+    std::vector<T> part;
+    for (int k = n * t / threads; k < n * (t + 1) / threads; ++k) f(awake_ids_[k], part);
+    parts[t] = std::move(part);
+  }
+  for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
 }
 
 void World::find_contacts() {
   const double dt = settings_.dt;
-  contacts_.clear();
   // b >= 0 a sphere (wb its inverse mass, 0 asleep), else a wall.
-  auto add_contact = [&](int a, int b, const Vec3& n, double gap, double wb, double mu, double e) {
+  auto make_contact = [&](int a, int b, const Vec3& n, double gap, double wb, double mu, double e) {
     Contact c;
     c.a = a;
     c.b = b;
-    c.b_moves = wb > 0;
     c.n = n;
     c.gap = gap;
     c.lever_a = b >= 0 ? r_[a] + 0.5 * gap : r_[a];
@@ -177,63 +221,72 @@ void World::find_contacts() {
     c.mass_t = 1.0 / (tangential_compliance(c.inv_mass_a, c.lever_a, r_[a]) +
                       (b >= 0 ? tangential_compliance(wb, c.lever_b, r_[b]) : 0.0));
     c.mu = mu;
-    c.approach = contact_velocity(c).dot(n);
+    const double approach = sphere_contact_velocity(c).dot(n);
     // An impact that closes the gap within the step bounces with -e u_n; anything slower may close
     // the open gap but not push in.
-    c.impact = c.approach < -settings_.bounce_threshold && c.approach * dt + gap < 0;
-    c.target = c.impact ? -e * c.approach : -std::max(gap, 0.0) / dt;
-    contacts_.push_back(c);
+    c.impact = approach < -settings_.bounce_threshold && approach * dt + gap < 0;
+    c.target = c.impact ? -e * approach : -std::max(gap, 0.0) / dt;
+    return c;
   };
-  for (int a = 0; a < size(); ++a) {
-    if (!awake_[a]) continue;
+  auto contacts_of = [&](std::int32_t a, std::vector<Contact>& out) {
     const double speed_a = v_[a].norm();
-    for_each_near(x_[a], [&](std::int32_t b) {
+    for_each_near(x_[a], reach(r_[a], speed_a, v_max_), [&](std::int32_t b, double dist2) {
       if (b == a || (awake_[b] && b < a)) return;
-      const Vec3 d = x_[a] - x_[b];
-      const double dist = d.norm();
       const double speed_b = awake_[b] ? v_[b].norm() : 0.0;
+      const double dist = std::sqrt(dist2);
       const double gap = dist - r_[a] - r_[b];
       if (gap >= (speed_a + speed_b) * dt + kSlopRel * std::min(r_[a], r_[b])) return;
       // Coincident centres (never in a pour): separate along +z.
-      const Vec3 n = dist > 0 ? Vec3(d / dist) : Vec3(0, 0, 1);
-      add_contact(a, b, n, gap, awake_[b] ? inv_mass_[b] : 0.0, settings_.friction_pp, settings_.restitution_pp);
+      const Vec3 n = dist > 0 ? Vec3((x_[a] - x_[b]) / dist) : Vec3(0, 0, 1);
+      out.push_back(make_contact(a, b, n, gap, awake_[b] ? inv_mass_[b] : 0.0, settings_.friction_pp,
+                                 settings_.restitution_pp));
     });
-    const double reach = r_[a] + speed_a * dt + kSlopRel * r_[a];
+    const double wall_reach = r_[a] + speed_a * dt + kSlopRel * r_[a];
     for (std::size_t k = 0; k < walls_.walls.size(); ++k) {
       const Wall& wall = walls_.walls[k];
-      if (!wall_within(wall, x_[a], reach)) continue;
+      if (!wall_within(wall, x_[a], wall_reach)) continue;
       const WallPoint wp = closest_point(wall, x_[a]);
       const double gap = wp.distance - r_[a];
       if (gap >= speed_a * dt + kSlopRel * r_[a]) continue;
-      add_contact(a, -1 - static_cast<int>(k), wp.normal, gap, 0.0, settings_.friction_pw,
-                  settings_.restitution_pw);
+      out.push_back(make_contact(a, -1 - static_cast<int>(k), wp.normal, gap, 0.0, settings_.friction_pw,
+                                 settings_.restitution_pw));
     }
-  }
+  };
+  contacts_.clear();
+  for_awake_in_parallel(contacts_of, contacts_);
 }
 
-Vec3 World::contact_velocity(const Contact& c) const {
+inline Vec3 World::contact_velocity(const Contact& c) const {
+  return solver_v_[c.sa] - c.lever_a * solver_w_[c.sa].cross(c.n) - solver_v_[c.sb] -
+         c.lever_b * solver_w_[c.sb].cross(c.n);
+}
+
+Vec3 World::sphere_contact_velocity(const Contact& c) const {
   Vec3 u = v_[c.a] - c.lever_a * w_[c.a].cross(c.n);
-  if (c.b_moves) u -= v_[c.b] + c.lever_b * w_[c.b].cross(c.n);
+  if (c.b >= 0) u -= v_[c.b] + c.lever_b * w_[c.b].cross(c.n);
   return u;
 }
 
-void World::apply(const Contact& c, const Vec3& impulse) {
+// A wall or a sleeping sphere does not move (and may be shared by sweeps running at once).
+inline void World::apply(const Contact& c, const Vec3& impulse) {
   const Vec3 spin = c.n.cross(impulse);
-  v_[c.a] += c.inv_mass_a * impulse;
-  w_[c.a] -= c.spin_a * spin;
-  if (c.b_moves) {
-    v_[c.b] -= c.inv_mass_b * impulse;
-    w_[c.b] -= c.spin_b * spin;
+  solver_v_[c.sa] += c.inv_mass_a * impulse;
+  solver_w_[c.sa] -= c.spin_a * spin;
+  if (c.inv_mass_b > 0) {
+    solver_v_[c.sb] -= c.inv_mass_b * impulse;
+    solver_w_[c.sb] -= c.spin_b * spin;
   }
 }
 
-// The previous step's impulses of the same (a, b) contact, found in the CSR of last step's
-// contacts by a; impacts start cold (their impulse does not repeat).
+// The previous step's impulses of the same (a, b) contact; both lists are grouped by a in
+// ascending order, so one merge walk finds them. Impacts start cold (their impulse does not repeat).
 void World::warm_start() {
+  std::size_t k = 0;
   for (Contact& c : contacts_) {
-    if (c.impact || c.a + 1 >= static_cast<int>(prev_start_.size())) continue;
-    for (std::int32_t k = prev_start_[c.a]; k < prev_start_[c.a + 1]; ++k) {
-      const Contact& p = prev_[k];
+    while (k < prev_.size() && prev_[k].a < c.a) ++k;
+    if (c.impact) continue;
+    for (std::size_t j = k; j < prev_.size() && prev_[j].a == c.a; ++j) {
+      const Contact& p = prev_[j];
       if (p.b != c.b) continue;
       c.lambda_n = p.lambda_n;
       Vec3 t = p.lambda_t - p.lambda_t.dot(c.n) * c.n;
@@ -250,23 +303,113 @@ void World::warm_start() {
 // velocity (never pulling), then the tangential one that stops the slip, within mu times the normal
 // one. A normal impulse does not change the tangential velocity of sphere surfaces, so both come
 // from one evaluation of the contact velocity and are applied together.
-bool World::sweep(double tolerance) {
-  double largest = 0.0;
-  for (Contact& c : contacts_) {
+bool World::sweep_range(std::size_t begin, std::size_t end, double tolerance) {
+  const double tolerance2 = tolerance * tolerance;
+  bool converged = true;
+  for (std::size_t k = begin; k < end; ++k) {
+    Contact& c = contacts_[k];
     const Vec3 u = contact_velocity(c);
     const double un = u.dot(c.n);
     const double lambda_n = std::max(0.0, c.lambda_n + c.mass_n * (c.target - un));
     Vec3 lambda_t = c.lambda_t - c.mass_t * (u - un * c.n);
-    const double limit = c.mu * lambda_n, norm = lambda_t.norm();
-    if (norm > limit) lambda_t *= norm > 0 ? limit / norm : 0.0;
+    const double limit = c.mu * lambda_n, norm2 = lambda_t.squaredNorm();
+    if (norm2 > limit * limit) lambda_t *= limit / std::sqrt(norm2);
     const double dn = lambda_n - c.lambda_n;
     const Vec3 dt_impulse = lambda_t - c.lambda_t;
     apply(c, dn * c.n + dt_impulse);
     c.lambda_n = lambda_n;
     c.lambda_t = lambda_t;
-    largest = std::max({largest, std::abs(dn), dt_impulse.norm()});
+    if (dn * dn > tolerance2 || dt_impulse.squaredNorm() > tolerance2) converged = false;
   }
-  return largest <= tolerance;
+  return converged;
+}
+
+// The contacts fall into kGroups slabs across x (at quantiles of the contacts, so the slabs hold
+// alike shares) and a boundary group: a contact whose two movable spheres lie in different
+// slabs. Slabs share no movable sphere, so their sweeps can run at once in any order; the boundary
+// follows. The order within each group is the contact list's, so the solution does not depend on
+// the thread count.
+void World::group_contacts() {
+  std::vector<double> xs;
+  xs.reserve(contacts_.size());
+  for (const Contact& c : contacts_) xs.push_back(x_[c.a].x());
+  double splits[kGroups - 1];
+  for (int g = 1; g < kGroups; ++g) {
+    if (xs.empty()) {
+      splits[g - 1] = 0.0;
+      continue;
+    }
+    auto nth = xs.begin() + static_cast<std::ptrdiff_t>(xs.size() * g / kGroups);
+    std::nth_element(xs.begin(), nth, xs.end());
+    splits[g - 1] = *nth;
+  }
+  auto slab = [&](std::int32_t i) {
+    return static_cast<int>(std::upper_bound(splits, splits + kGroups - 1, x_[i].x()) - splits);
+  };
+  // Solver slots slab by slab, ascending sphere index within a slab.
+  std::vector<std::int32_t> per_slab(kGroups + 1, 0);
+  for (std::int32_t i : awake_ids_) ++per_slab[slab(i) + 1];
+  std::partial_sum(per_slab.begin(), per_slab.end(), per_slab.begin());
+  const std::int32_t static_slot = static_cast<std::int32_t>(awake_ids_.size());
+  solver_v_.resize(static_slot + 1);
+  solver_w_.resize(static_slot + 1);
+  for (std::int32_t i : awake_ids_) {
+    const std::int32_t slot = per_slab[slab(i)]++;
+    solver_slot_[i] = slot;
+    solver_v_[slot] = v_[i];
+    solver_w_[slot] = w_[i];
+  }
+  solver_v_[static_slot].setZero();
+  solver_w_[static_slot].setZero();
+  // Within a group, the first contact of every sphere comes first, then every second one, and so
+  // on: the list has a sphere's contacts next to each other, and solving those back to back makes
+  // each wait for the one before (same velocities); interleaved, the processor overlaps them.
+  std::vector<int> key(contacts_.size());
+  int max_rank = 0;
+  for (std::size_t k = 0, run = 0; k < contacts_.size(); ++k) {
+    Contact& c = contacts_[k];
+    c.sa = solver_slot_[c.a];
+    c.sb = c.inv_mass_b > 0 ? solver_slot_[c.b] : static_slot;
+    const int ga = slab(c.a);
+    run = k > 0 && contacts_[k - 1].a == c.a ? run + 1 : 0;
+    max_rank = std::max(max_rank, static_cast<int>(run));
+    key[k] = (c.inv_mass_b > 0 && slab(c.b) != ga ? kGroups : ga) * 1024 + static_cast<int>(std::min<std::size_t>(run, 1023));
+  }
+  const int ranks = std::min(max_rank + 1, 1024);
+  std::vector<std::int32_t> start((kGroups + 1) * ranks + 1, 0);
+  for (int& k : key) {
+    k = (k / 1024) * ranks + (k % 1024);
+    ++start[k + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  group_start_.resize(kGroups + 2);
+  for (int g = 0; g <= kGroups + 1; ++g) group_start_[g] = start[g * ranks];
+  order_.resize(contacts_.size());
+  for (std::size_t k = 0; k < contacts_.size(); ++k) order_[start[key[k]]++] = static_cast<std::int32_t>(k);
+}
+
+// Sweeps until converged or max_sweeps, and returns how many ran. The threads stay in one parallel
+// region for all sweeps: the slabs at once, then the boundary on one thread, a barrier after each.
+int World::solve(double tolerance, bool& all_converged) {
+  all_converged = true;
+  if (contacts_.empty()) return 0;
+  const int threads = contacts_.size() >= 1024 ? std::max(1, settings_.threads) : 1;
+  int sweeps = 0;
+  bool done = false;
+  char converged[kGroups + 1];
+#pragma omp parallel num_threads(threads)
+  while (!done) {
+#pragma omp for schedule(static, 1)
+    for (int g = 0; g < kGroups; ++g) converged[g] = sweep_range(group_start_[g], group_start_[g + 1], tolerance);
+#pragma omp single
+    {
+      converged[kGroups] = sweep_range(group_start_[kGroups], group_start_[kGroups + 1], tolerance);
+      ++sweeps;
+      all_converged = std::all_of(converged, converged + kGroups + 1, [](char c) { return c != 0; });
+      done = all_converged || sweeps >= settings_.max_sweeps;
+    }
+  }
+  return sweeps;
 }
 
 void World::project_overlaps(int sweeps, double tolerance_rel) {
@@ -306,68 +449,90 @@ void World::project_overlaps(int sweeps, double tolerance_rel) {
 // at rest, a sphere rolling away is not.
 void World::update_sleep() {
   if (!settings_.sleeping) return;
-  std::vector<char> supported(size(), 0);
   for (const Contact& c : contacts_)
     if (c.lambda_n > 0) {
-      supported[c.a] = 1;
-      if (c.b >= 0) supported[c.b] = 1;
+      supported_[c.a] = 1;
+      if (c.b >= 0) supported_[c.b] = 1;
     }
-  const double reach = settings_.sleep_speed * settings_.sleep_time;
-  for (int i = 0; i < size(); ++i) {
-    if (!awake_[i]) continue;
-    if ((x_[i] - anchor_[i]).squaredNorm() > reach * reach) {
+  const double reach2 = std::pow(settings_.sleep_speed * settings_.sleep_time, 2);
+  std::size_t kept = 0;
+  for (std::int32_t i : awake_ids_) {
+    bool stays_awake = true;
+    if ((x_[i] - anchor_[i]).squaredNorm() > reach2) {
       anchor_[i] = x_[i];
       still_time_[i] = 0.0;
-      continue;
+    } else {
+      still_time_[i] += settings_.dt;
+      if (supported_[i] && still_time_[i] >= settings_.sleep_time) {
+        set_awake(i, false);
+        stays_awake = false;
+      }
     }
-    still_time_[i] += settings_.dt;
-    if (supported[i] && still_time_[i] >= settings_.sleep_time) set_awake(i, false);
+    if (stays_awake) awake_ids_[kept++] = i;
   }
+  awake_ids_.resize(kept);
+  for (const Contact& c : contacts_) {
+    supported_[c.a] = 0;
+    if (c.b >= 0) supported_[c.b] = 0;
+  }
+}
+
+// The sweeps ran on the contacts in group order; warm starting wants them back in list order.
+void World::keep_for_warm_start() {
+  prev_.resize(contacts_.size());
+  for (std::size_t k = 0; k < contacts_.size(); ++k) prev_[order_[k]] = contacts_[k];
+}
+
+// Contacts into group order, so that each sweep streams through memory.
+void World::sort_by_group() {
+  sorted_.resize(contacts_.size());
+  for (std::size_t k = 0; k < contacts_.size(); ++k) sorted_[k] = contacts_[order_[k]];
+  std::swap(sorted_, contacts_);
 }
 
 void World::step() {
   const double dt = settings_.dt;
-  build_grid();
+  refresh_bins();
   wake_touched();
-  for (int i = 0; i < size(); ++i)
-    if (awake_[i]) v_[i] += settings_.gravity * dt;
-  find_contacts();
-  warm_start();
-  const double tolerance = settings_.sweep_tolerance * min_weight_impulse_;
-  int sweeps = 0;
-  bool converged = contacts_.empty();
-  while (!converged && sweeps < settings_.max_sweeps) {
-    converged = sweep(tolerance);
-    ++sweeps;
+  v_max_ = 0.0;
+  for (std::int32_t i : awake_ids_) {
+    v_[i] += settings_.gravity * dt;
+    v_max_ = std::max(v_max_, v_[i].norm());
   }
+  find_contacts();
+  group_contacts();
+  warm_start();
+  sort_by_group();
+  const double tolerance = settings_.sweep_tolerance * min_weight_impulse_;
+  bool converged = true;
+  const int sweeps = solve(tolerance, converged);
   counters_.sweeps += sweeps;
+  counters_.contact_solves += static_cast<std::int64_t>(sweeps) * static_cast<std::int64_t>(contacts_.size());
+  for (std::int32_t i : awake_ids_) {
+    v_[i] = solver_v_[solver_slot_[i]];
+    w_[i] = solver_w_[solver_slot_[i]];
+  }
   if (!converged) ++counters_.unconverged_steps;
-  for (int i = 0; i < size(); ++i)
-    if (awake_[i]) x_[i] += v_[i] * dt;
+  for (std::int32_t i : awake_ids_) x_[i] += v_[i] * dt;
   project_overlaps(4, 1e-9);
   update_sleep();
 
-  // Keep this step's impulses for warm starting the next, grouped by a.
-  prev_start_.assign(size() + 1, 0);
-  for (const Contact& c : contacts_) ++prev_start_[c.a + 1];
-  std::partial_sum(prev_start_.begin(), prev_start_.end(), prev_start_.begin());
-  prev_.resize(contacts_.size());
-  std::vector<std::int32_t> fill(prev_start_.begin(), prev_start_.end() - 1);
-  for (const Contact& c : contacts_) prev_[fill[c.a]++] = c;
-
   counters_.contact_steps += static_cast<std::int64_t>(contacts_.size());
   counters_.awake_sphere_steps += awake_count_;
+  keep_for_warm_start();
   ++counters_.steps;
   time_ += dt;
 }
 
 double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
   // Every sphere movable: wake all, list every touching pair and wall once, project.
-  for (int i = 0; i < size(); ++i) awake_[i] = 1;
-  awake_count_ = size();
+  for (int i = 0; i < size(); ++i) set_awake(i, true);
+  awake_ids_.resize(size());
+  std::iota(awake_ids_.begin(), awake_ids_.end(), 0);
   std::vector<Vec3> saved_v = v_;
   for (Vec3& v : v_) v.setZero();
-  build_grid();
+  refresh_bins();
+  v_max_ = 0.0;
   find_contacts();
   v_ = std::move(saved_v);
   project_overlaps(max_sweeps, tolerance_rel);
@@ -385,19 +550,37 @@ double World::kinetic_energy() const {
 
 double World::max_speed() const {
   double s = 0.0;
-  for (int i = 0; i < size(); ++i)
-    if (awake_[i]) s = std::max(s, v_[i].norm());
+  for (std::int32_t i : awake_ids_) s = std::max(s, v_[i].norm());
   return s;
 }
 
-double World::max_overlap_rel() {
-  build_grid();
+World::Motion World::motion(double speed, double long_awake) const {
+  Motion m;
+  for (std::int32_t i : awake_ids_) {
+    if (time_ - awake_since_[i] > long_awake)
+      ++m.long_awake;
+    else if (v_[i].squaredNorm() > speed * speed)
+      ++m.fast;
+  }
+  return m;
+}
+
+double World::max_overlap_rel() const {
+  std::vector<std::int32_t> all(size());
+  std::iota(all.begin(), all.end(), 0);
+  Vec3 lo = x_.empty() ? Vec3::Zero() : x_[0], hi = lo;
+  for (const Vec3& x : x_) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  SphereBins bins;
+  bins.rebuild(lo, hi, 2 * r_max_, 4.0 * size() + 64.0, all, x_, r_);
   double worst = 0.0;
   for (int a = 0; a < size(); ++a) {
-    for_each_near(x_[a], [&](std::int32_t b) {
-      if (b <= a) return;
-      const double overlap = r_[a] + r_[b] - (x_[a] - x_[b]).norm();
-      worst = std::max(worst, overlap / std::min(r_[a], r_[b]));
+    bins.for_each_resting(x_[a], r_[a] + r_max_, [&](const SphereBins::Entry& e) {
+      if (e.id <= a) return;
+      const double overlap = r_[a] + e.r - (x_[a] - Vec3(e.x, e.y, e.z)).norm();
+      worst = std::max(worst, overlap / std::min(r_[a], e.r));
     });
     for (const Wall& wall : walls_.walls)
       if (wall_within(wall, x_[a], r_[a])) worst = std::max(worst, (r_[a] - closest_point(wall, x_[a]).distance) / r_[a]);
@@ -406,7 +589,7 @@ double World::max_overlap_rel() {
 }
 
 int World::loaded_contacts() const {
-  return static_cast<int>(std::count_if(contacts_.begin(), contacts_.end(), [](const Contact& c) { return c.lambda_n > 0; }));
+  return static_cast<int>(std::count_if(prev_.begin(), prev_.end(), [](const Contact& c) { return c.lambda_n > 0; }));
 }
 
 }  // namespace packbed::rigid

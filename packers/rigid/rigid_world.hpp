@@ -7,8 +7,10 @@
 // impulses with P_n >= 0, |P_t| <= mu P_n (Coulomb, sticking or sliding against the slip), and a
 // normal velocity after the step that does not close the gap further than it is open ("speculative"
 // contacts: no sphere tunnels, whatever dt); impacts faster than the bounce threshold then get the
-// Newton restitution u_n+ = -e u_n-. Positions move with the new velocities, and any overlap left by
-// unconverged sweeps is projected away without touching the velocities. Nothing is a spring, so
+// Newton restitution u_n+ = -e u_n-. Contacts are swept in slabs that share no movable sphere,
+// several at once, then those across slabs.
+// Positions move with the new velocities, and any overlap left by unconverged sweeps is projected
+// away without touching the velocities. Nothing is a spring, so
 // dt is limited by how far a sphere moves per step, not by a stiffness.
 //
 // Spheres that stay in place for sleep_time are put to sleep: they become immovable obstacles and cost
@@ -22,6 +24,7 @@
 
 #include "core/vec.hpp"
 #include "geometry/wall_set.hpp"
+#include "packers/rigid/sphere_bins.hpp"
 
 namespace packbed::rigid {
 
@@ -43,6 +46,8 @@ struct WorldSettings {
   double sleep_speed = 1e-3;  // [m/s]
   double sleep_time = 0.02;   // [s]
   double wake_speed = 0.01;   // [m/s] an awake sphere this fast wakes the sleeping spheres it touches
+  // Threads for contact finding and the sweeps; the result does not depend on the count.
+  int threads = 1;
 };
 
 // Counters a caller reports.
@@ -51,6 +56,7 @@ struct WorldCounters {
   std::int64_t sweeps = 0;           // Gauss–Seidel sweeps over all steps
   std::int64_t unconverged_steps = 0;  // steps that used max_sweeps without meeting the tolerance
   std::int64_t contact_steps = 0;    // contacts summed over steps
+  std::int64_t contact_solves = 0;   // contact updates in the sweeps, summed over steps
   std::int64_t awake_sphere_steps = 0;
   std::int64_t wakes = 0, sleeps = 0;
   std::int64_t projections = 0;      // overlap projections during the steps
@@ -87,67 +93,100 @@ class World {
 
   double kinetic_energy() const;  // translational + rotational, all spheres [J]
   double max_speed() const;       // largest centre speed of an awake sphere [m/s]
+  // Awake spheres faster than `speed` that have been awake for less than `long_awake` [s], and
+  // spheres awake for longer (rattlers and rollers, whatever their speed).
+  struct Motion {
+    int fast = 0, long_awake = 0;
+  };
+  Motion motion(double speed, double long_awake) const;
   // Largest overlap / own radius over every sphere pair and wall (brute force over the cell grid).
-  double max_overlap_rel();
+  double max_overlap_rel() const;
   // Contacts of the last step with a positive normal impulse (touching, load-bearing).
   int loaded_contacts() const;
 
  private:
   struct Contact {
-    int a = 0;
-    int b = 0;              // sphere index, or -1 - wall index
-    bool b_moves = false;   // b is an awake sphere
-    bool impact = false;    // bounces this step (target from the restitution)
-    Vec3 n = Vec3::Zero();  // from b to a
-    double gap = 0.0;       // at the start of the step
+    // What the sweeps read and write, first.
+    std::int32_t sa = 0, sb = 0;  // solver slots of a and b (an immovable b: the static slot)
+    Vec3 n = Vec3::Zero();    // from b to a
     // Lever arms from the centres to the contact point, l_a + l_b = |x_a - x_b| (the point halfway
     // across the gap), so a pair's impulses conserve angular momentum exactly.
     double lever_a = 0.0, lever_b = 0.0;
-    double inv_mass_a = 0.0, inv_mass_b = 0.0;  // 0 for an obstacle
+    double inv_mass_a = 0.0, inv_mass_b = 0.0;  // 0 for an obstacle (a wall, a sleeping sphere)
     double spin_a = 0.0, spin_b = 0.0;  // spin change per unit of n x impulse: w l / (0.4 r²)
     double mass_n = 0.0;    // 1 / (w_a + w_b): normal effective mass
     double mass_t = 0.0;    // tangential effective mass, the spheres' rolling included
     double mu = 0.0;
     double target = 0.0;    // normal velocity the solve aims at (at least)
-    double approach = 0.0;  // normal velocity before the solve (gravity included)
     double lambda_n = 0.0;  // accumulated impulses this step
     Vec3 lambda_t = Vec3::Zero();
+    std::int32_t a = 0;
+    std::int32_t b = 0;     // sphere index, or -1 - wall index
+    bool impact = false;    // bounces this step (target from the restitution)
+    double gap = 0.0;       // at the start of the step
   };
 
+  void refresh_bins();
+  void rebuild_moving();
   void wake_touched();
-  void build_grid();
   void find_contacts();
   void warm_start();
-  bool sweep(double tolerance);  // one Gauss–Seidel sweep; true when no impulse changed by > tolerance
+  static constexpr int kGroups = 4;  // slabs of contacts swept at once
+  void group_contacts();
+  int solve(double tolerance, bool& converged);
+  // One Gauss–Seidel sweep over contacts_[begin, end); true when no impulse changed by more than
+  // the tolerance.
+  bool sweep_range(std::size_t begin, std::size_t end, double tolerance);
   void apply(const Contact& c, const Vec3& impulse);
-  Vec3 contact_velocity(const Contact& c) const;  // u = relative velocity of a's surface point
+  // u = relative velocity of a's surface point: from the solver's copy, and from the spheres'.
+  Vec3 contact_velocity(const Contact& c) const;
+  Vec3 sphere_contact_velocity(const Contact& c) const;
   void project_overlaps(int sweeps, double tolerance);
   void update_sleep();
   void set_awake(int i, bool awake);
+  void keep_for_warm_start();
+  void sort_by_group();
+  // f(id, squared distance) for the spheres (awake or asleep) within reach of x.
   template <class F>
-  void for_each_near(const Vec3& x, F&& f) const;  // sphere ids in the 27 cells around x
+  void for_each_near(const Vec3& x, double reach, F&& f) const;
+  template <class T, class F>
+  void for_awake_in_parallel(F&& f, std::vector<T>& out) const;
+  // Largest centre distance at which an awake sphere of radius r and speed v can touch anything
+  // within the step (v_max: fastest awake sphere).
+  double reach(double r, double v, double v_max) const;
 
   WallSet walls_;
   WorldSettings settings_;
-  std::vector<Vec3> x_, v_, w_;
+  std::vector<Vec3> x_;
+  std::vector<Vec3> v_, w_;
   std::vector<double> r_, inv_mass_;  // inv_mass_ of the sphere itself, asleep or not
   std::vector<char> awake_;
+  std::vector<std::int32_t> awake_ids_;  // ascending
   std::vector<double> still_time_;
+  std::vector<double> awake_since_;  // time each awake sphere was added or last woken
   std::vector<Vec3> anchor_;  // where each awake sphere's current still window began
   int awake_count_ = 0;
   double r_max_ = 0.0, min_weight_impulse_ = 0.0;
+  double v_max_ = 0.0;  // fastest awake sphere after gravity, this step
   double time_ = 0.0;
 
-  // Cell grid over every sphere, rebuilt each step: cell c holds grid_ids_[grid_start_[c] ..].
-  Vec3 grid_lo_ = Vec3::Zero();
-  double grid_cell_ = 1.0;
-  int grid_dims_[3] = {1, 1, 1};
-  std::vector<std::int32_t> grid_start_, grid_ids_, grid_cell_of_;
+  // Contact finding: spheres asleep at the last rebuild are in the resting list (in_resting_), the
+  // others in the moving list. Spheres fallen asleep since wait in pending_ until the next rebuild.
+  SphereBins bins_;
+  double bins_r_max_ = 0.0;
+  std::vector<char> in_resting_, pending_flag_;
+  std::vector<std::int32_t> pending_, moving_ids_;
+  int resting_count_ = 0, resting_stale_ = 0;  // resting spheres at the rebuild, and woken since
 
   std::vector<Contact> contacts_;
-  // Last step's impulses by (a, b) key for warm starting: contacts grouped by a (CSR).
-  std::vector<std::int32_t> prev_start_;
-  std::vector<Contact> prev_;
+  std::vector<Contact> prev_;  // last step's contacts (grouped by a, ascending) for warm starting
+  std::vector<Contact> sorted_;  // scratch of sort_by_group
+  std::vector<std::int32_t> order_, group_start_;  // contacts by sweep group, see group_contacts
+  // The sweeps work on a copy of the awake spheres' velocities laid out slab by slab (threads write
+  // apart in memory), plus a last, static slot that stays zero.
+  std::vector<Vec3> solver_v_, solver_w_;
+  std::vector<std::int32_t> solver_slot_;  // per sphere, while awake
+  std::vector<char> supported_;
   WorldCounters counters_;
 };
 

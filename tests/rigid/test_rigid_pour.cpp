@@ -132,6 +132,16 @@ TEST_CASE("rigid: the same seed gives an identical packing, another seed a diffe
   CHECK_FALSE(c.packing.centres == a.packing.centres);
 }
 
+TEST_CASE("rigid: two threads give the packing of one", "[regression]") {
+  // Large enough that both the contact finding and the slab sweeps run on two threads (at least
+  // 256 awake spheres and 1,024 contacts in a step).
+  const Scene s = small_scene(0.05, 1, 0, 0.0, poly(), 1500, 7);
+  const RigidResult one = rigid_pack(s, draw_radii(s), 1), two = rigid_pack(s, draw_radii(s), 2);
+  REQUIRE(two.stats.threads_used == 2);
+  REQUIRE(one.packing.size() == two.packing.size());
+  CHECK(one.packing.centres == two.packing.centres);
+}
+
 TEST_CASE("rigid: friction matters: a nearly frictionless pour packs denser than a rough one", "[physics]") {
   // Same spheres, same pour; only the particle-particle and particle-wall friction differ.
   auto solid_height = [](const Scene& s) {

@@ -1,0 +1,82 @@
+#pragma once
+// Where the rigid world's spheres are, for contact finding: one box of cubic cells, two lists on it,
+// each with the positions copied in cell order so that a scan reads memory in order.
+//  - The resting list holds the spheres that were asleep when it was last built (a sleeping sphere
+//    does not move). It is rebuilt only when enough spheres have fallen asleep or woken since.
+//  - The moving list holds every other sphere and is rebuilt each step.
+// A query visits every cell overlapping the box x ± reach, so any reach works with any cell size;
+// positions outside the box are clamped to its boundary cells (monotone, so nothing is missed).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/vec.hpp"
+
+namespace packbed::rigid {
+
+class SphereBins {
+ public:
+  struct Entry {
+    double x, y, z, r;
+    std::int32_t id;
+  };
+
+  // New box around `lo`..`hi` (cells of edge `cell`, at most max_cells of them) with the given
+  // resting spheres; empties the moving list.
+  void rebuild(const Vec3& lo, const Vec3& hi, double cell, double max_cells, const std::vector<std::int32_t>& resting,
+               const std::vector<Vec3>& x, const std::vector<double>& r);
+
+  void set_moving(const std::vector<std::int32_t>& moving, const std::vector<Vec3>& x, const std::vector<double>& r) {
+    fill(moving, x, r, moving_start_, moving_);
+  }
+
+  // f(entry) for each resting (moving) sphere in the cells overlapping x ± reach: a superset of
+  // those within reach.
+  template <class F>
+  void for_each_resting(const Vec3& x, double reach, F&& f) const {
+    scan(resting_start_, resting_, x, reach, f);
+  }
+  template <class F>
+  void for_each_moving(const Vec3& x, double reach, F&& f) const {
+    scan(moving_start_, moving_, x, reach, f);
+  }
+
+  double cell() const { return cell_; }
+
+ private:
+  int axis(double v, int k) const {
+    const double c = std::clamp(std::floor((v - lo_[k]) / cell_), 0.0, static_cast<double>(dims_[k] - 1));
+    return static_cast<int>(c);
+  }
+  int flat(const Vec3& x) const { return (axis(x.z(), 2) * dims_[1] + axis(x.y(), 1)) * dims_[0] + axis(x.x(), 0); }
+
+  void fill(const std::vector<std::int32_t>& ids, const std::vector<Vec3>& x, const std::vector<double>& r,
+            std::vector<std::int32_t>& start, std::vector<Entry>& entries);
+
+  template <class F>
+  void scan(const std::vector<std::int32_t>& start, const std::vector<Entry>& entries, const Vec3& x, double reach,
+            F&& f) const {
+    int a[3], b[3];
+    for (int k = 0; k < 3; ++k) {
+      a[k] = axis(x[k] - reach, k);
+      b[k] = axis(x[k] + reach, k);
+    }
+    for (int k = a[2]; k <= b[2]; ++k)
+      for (int j = a[1]; j <= b[1]; ++j) {
+        // Cells a[0]..b[0] of one row are contiguous.
+        const int row = (k * dims_[1] + j) * dims_[0];
+        for (std::int32_t e = start[row + a[0]]; e < start[row + b[0] + 1]; ++e) f(entries[e]);
+      }
+  }
+
+  Vec3 lo_ = Vec3::Zero();
+  double cell_ = 1.0;
+  int dims_[3] = {1, 1, 1};
+  // Cell c holds entries[start[c] .. start[c+1]).
+  std::vector<std::int32_t> resting_start_{0, 0}, moving_start_{0, 0};
+  std::vector<Entry> resting_, moving_;
+  std::vector<std::int32_t> cell_of_, cursor_;  // scratch of fill
+};
+
+}  // namespace packbed::rigid
