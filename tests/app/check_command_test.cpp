@@ -11,41 +11,19 @@
 #include <nlohmann/json.hpp>
 
 #include "core/scene_file.hpp"
+#include "run_packbed.hpp"
 
 using Catch::Contains;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
+using Run = packbed::testing::BinaryRun;
+using packbed::testing::slurp;
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("packbed_app_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return packbed::testing::scratch_dir(); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Run run(const std::string& args) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string command = std::string("'") + PACKBED_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
-                              err.string() + "'";
-  const int status = std::system(command.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+Run run(const std::string& args) { return packbed::testing::run_packbed(args); }
 
 std::string scene_file(const std::string& name, const std::string& text) {
   const fs::path p = scratch() / name;

@@ -9,19 +9,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/scratch_dir.hpp"
+
 namespace packbed::testing {
 
 struct BinaryRun {
   int code = -1;
   std::string out, err;
 };
-
-// A scratch directory private to this test process.
-inline std::filesystem::path scratch_dir() {
-  const auto dir = std::filesystem::temp_directory_path() / ("packbed_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);

@@ -8,13 +8,14 @@
 
 #include "core/input_error.hpp"
 #include "core/output_dir.hpp"
+#include "tests/scratch_dir.hpp"
 
 using namespace packbed;
 namespace fs = std::filesystem;
 
 namespace {
 fs::path fresh_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("packbed_out_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p = packbed::testing::scratch_dir("packbed_out") / name;
   fs::remove_all(p);
   return p;
 }

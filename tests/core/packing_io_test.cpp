@@ -8,6 +8,7 @@
 #include "core/input_error.hpp"
 #include "core/packing_io.hpp"
 #include "core/rng.hpp"
+#include "tests/scratch_dir.hpp"
 
 using namespace packbed;
 namespace fs = std::filesystem;
@@ -27,7 +28,7 @@ Packing random_packing(int n) {
 }
 
 std::string temp_file(const std::string& name, const std::string& content) {
-  const fs::path path = fs::temp_directory_path() / ("packbed_io_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path path = packbed::testing::scratch_dir("packbed_io") / name;
   std::ofstream(path) << content;
   return path.string();
 }

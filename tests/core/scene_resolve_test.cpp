@@ -131,6 +131,9 @@ TEST_CASE("validation names the key of each bad value", "[unit]") {
   s.inserts.count = -1;
   CHECK(error_key(s) == "inserts.count");
   s = base;
+  s.rigid.settle_awake_fraction = 1.0;  // the whole bed awake would count as settled
+  CHECK(error_key(s) == "rigid.settle_awake_fraction");
+  s = base;
   s.plates.count = 200;
   s.plates.thickness = 2e-3;
   CHECK(error_key(s) == "plates.count");

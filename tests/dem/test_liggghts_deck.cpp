@@ -19,6 +19,7 @@
 #include "core/size_distribution.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/dem/liggghts_deck.hpp"
+#include "tests/scratch_dir.hpp"
 
 using namespace packbed;
 
@@ -54,7 +55,7 @@ std::string slurp(const std::string& path) {
 }
 
 std::string fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("packbed_deck_" + name);
+  const auto dir = packbed::testing::scratch_dir("packbed_deck") / name;
   std::filesystem::remove_all(dir);
   return dir.string();
 }
