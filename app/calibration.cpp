@@ -6,15 +6,12 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
+#include "core/number_text.hpp"
 
 namespace packbed {
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string num(double v) { return number_text(v, 4); }
 
 }  // namespace
 

@@ -1,5 +1,7 @@
 #include "core/scene_resolve.hpp"
 
+#include "core/number_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +12,7 @@
 namespace packbed {
 namespace {
 
-std::string num(double v) { return resolve_number(v); }
+std::string num(double v) { return number_text(v); }
 
 // Every number of a scene is finite: an infinite height or size would reach the output as "inf".
 void require_finite(const std::string& key, double v, const char* unit) {
@@ -296,12 +298,6 @@ Scene resolve_values(Scene s) {
   if (an.profile_bin < min_diameter(s.sizes) / 1000)
     throw InputError("analysis.profile_bin", num(an.profile_bin) + " m is finer than a thousandth of the smallest diameter");
   return s;
-}
-
-std::string resolve_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
 }
 
 }  // namespace packbed

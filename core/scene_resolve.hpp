@@ -44,9 +44,6 @@ double rayleigh_time(const Material& material, double radius);
 
 // Stage one of resolve(): everything except the particle count from a fill height (and the default
 // count), the DEM rain slab and the cell checks. Call resolve() (geometry/scene_plan.hpp) instead.
-// A number in a resolution message or note: %.6g. Shared by core's resolution and the scene plan.
-std::string resolve_number(double v);
-
 Scene resolve_values(Scene raw);
 
 }  // namespace packbed

@@ -1,5 +1,7 @@
 #include "geometry/scene_plan.hpp"
 
+#include "core/number_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,7 +15,7 @@
 namespace packbed {
 namespace {
 
-std::string num(double v) { return resolve_number(v); }
+std::string num(double v) { return number_text(v); }
 
 // Every size must fit some cell (else the pour cannot place it); cells no size fits are warned about.
 void check_cells(Scene& s, const ScenePlan& plan) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "core/number_text.hpp"
 #include "core/rng.hpp"
 #include "core/scene_resolve.hpp"
 #include "geometry/wall_set.hpp"
@@ -21,12 +22,7 @@ using dem::Stepper;
 
 constexpr int kAttempts = 1000;
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return number_text(v, 4); }
 
 void check_inputs(const Scene& scene, const std::vector<double>& radii, int threads) {
   const DemParameters& d = scene.dem;

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "core/input_error.hpp"
+#include "core/number_text.hpp"
 #include "core/scene_resolve.hpp"
 #include "core/vec.hpp"
 #include "geometry/wall_set.hpp"
@@ -89,12 +90,7 @@ void cylinder_surface(StlWriter& stl, double a, double height, int segments) {
   }
 }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return number_text(v, 10); }
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "core/number_text.hpp"
 #include "core/rng.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/pour/insertion.hpp"
@@ -19,12 +20,7 @@ constexpr int kAttempts = 1000;
 constexpr double kFinalOverlapRel = 1e-9;
 constexpr int kFinalSweeps = 5000;
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return number_text(v, 4); }
 
 // The numerical settings of the pour: the scene's where it gives them, else derived from the
 // sphere sizes and the fastest fall the pour can produce (each reported as assumed).
