@@ -207,7 +207,7 @@ void resolve_dem(Scene& s) {
 
   const double t_rayleigh = rayleigh_time(s.particle_material, d_min / 2);
   if (d.dt == 0) {
-    d.dt = d.rayleigh_fraction * t_rayleigh;
+    d.dt = dem_time_step(d, s.particle_material, d_min / 2);
     s.assumptions.push_back({"dem.dt = " + num(d.rayleigh_fraction) + " x Rayleigh time of the smallest particle = " +
                                  num(d.dt) + " s",
                              {"dem"}});
@@ -215,8 +215,10 @@ void resolve_dem(Scene& s) {
   if (d.max_time / d.dt > kMaxDemSteps)
     throw InputError("dem.max_time", num(d.max_time) + " s at dem.dt = " + num(d.dt) + " s is more than " +
                                          num(kMaxDemSteps) + " time steps");
-  if (d.dt > 0.2 * t_rayleigh)
-    s.warnings.push_back({"dem.dt = " + num(d.dt) + " s exceeds 0.2 x Rayleigh time (" + num(0.2 * t_rayleigh) + " s)", {"dem"}});
+  if (d.dt > kMaxRayleighFraction * t_rayleigh)
+    s.warnings.push_back({"dem.dt = " + num(d.dt) + " s exceeds " + num(kMaxRayleighFraction) + " x Rayleigh time (" +
+                              num(kMaxRayleighFraction * t_rayleigh) + " s)",
+                          {"dem"}});
   if (d.skin == 0) d.skin = 0.25 * d_min;
 
   // The automatic rain slab needs the expected bed height: resolve() in geometry/scene_plan sets it.
@@ -238,6 +240,10 @@ double insert_gap(double container_diameter, int n, double thickness) {
 double outer_face_radius(const Scene& scene) {
   const double t = scene.inserts.count > 0 ? scene.inserts.thickness : 0.0;
   return scene.container.diameter / 2 - t / 2;
+}
+
+double dem_time_step(const DemParameters& dem, const Material& particle, double r_min) {
+  return dem.dt > 0 ? dem.dt : dem.rayleigh_fraction * rayleigh_time(particle, r_min);
 }
 
 double rayleigh_time(const Material& m, double radius) {

@@ -42,6 +42,12 @@ double insert_gap(double container_diameter, int n, double thickness);
 // Rayleigh time of a sphere of radius R: pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = Y / (2(1+nu)).
 double rayleigh_time(const Material& material, double radius);
 
+// The DEM time step: dem.dt when set, else dem.rayleigh_fraction x the Rayleigh time of the
+// smallest sphere (radius r_min). Resolve, the DEM packer and the LIGGGHTS deck all take it here.
+double dem_time_step(const DemParameters& dem, const Material& particle, double r_min);
+// Steps longer than this fraction of the Rayleigh time under-resolve a contact (a warning).
+constexpr double kMaxRayleighFraction = 0.2;
+
 // Stage one of resolve(): everything except the particle count from a fill height (and the default
 // count), the DEM rain slab and the cell checks. Call resolve() (geometry/scene_plan.hpp) instead.
 Scene resolve_values(Scene raw);

@@ -49,10 +49,10 @@ void check_inputs(const Scene& scene, const std::vector<double>& radii, int thre
 void choose_time_step(const Scene& scene, double r_min, DemStats& st) {
   const DemParameters& prm = scene.dem;
   st.rayleigh_time_s = rayleigh_time(scene.particle_material, r_min);
-  st.dt_s = prm.dt > 0 ? prm.dt : prm.rayleigh_fraction * st.rayleigh_time_s;
-  if (st.dt_s > 0.2 * st.rayleigh_time_s)
+  st.dt_s = dem_time_step(prm, scene.particle_material, r_min);
+  if (st.dt_s > kMaxRayleighFraction * st.rayleigh_time_s)
     st.warnings.push_back("dt = " + fmt(st.dt_s) + " s is " + fmt(st.dt_s / st.rayleigh_time_s) +
-                          " of the Rayleigh time (above 0.2: contacts may be under-resolved)");
+                          " of the Rayleigh time (above " + fmt(kMaxRayleighFraction) + ": contacts may be under-resolved)");
 }
 
 dem::StepperSettings stepper_settings(const Scene& scene, double dt, double top_z, int threads) {

@@ -111,7 +111,7 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
   }
   const double R = walls.radius;
   const double t_rayleigh = rayleigh_time(scene.particle_material, r_min);
-  const double dt = prm.dt > 0 ? prm.dt : prm.rayleigh_fraction * t_rayleigh;
+  const double dt = dem_time_step(prm, scene.particle_material, r_min);
   if (!(prm.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
   const double skin = prm.skin;
   const bool rain = prm.pouring == DemParameters::Pouring::rain;
