@@ -6,7 +6,9 @@ function(packbed_add_test_suite name)
   target_compile_definitions(${name} PRIVATE PACKBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PACKBED_BINARY="$<TARGET_FILE:packbed>")
   add_dependencies(${name} packbed)  # end-to-end tests run the real binary
-  catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 600)
+  # Passive OpenMP waiting: ctest -j2 runs two threaded tests side by side, and spinning threads
+  # would then starve each other at every barrier (a 20 s test took 7 min that way).
+  catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endfunction()
 
 foreach(suite core geometry porosity report drop dem rigid app)
