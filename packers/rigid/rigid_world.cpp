@@ -525,18 +525,26 @@ void World::step() {
 }
 
 double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
-  // Every sphere movable: wake all, list every touching pair and wall once, project.
+  // Every sphere movable: wake all, list every touching pair and wall once, project. Pushes can
+  // press a sphere into one that was not listed (a bed still moving at the end), so the list is
+  // found again while overlaps remain, a few rounds at most.
+  constexpr int kRounds = 5;
   for (int i = 0; i < size(); ++i) set_awake(i, true);
   awake_ids_.resize(size());
   std::iota(awake_ids_.begin(), awake_ids_.end(), 0);
-  std::vector<Vec3> saved_v = v_;
-  for (Vec3& v : v_) v.setZero();
-  refresh_bins();
-  v_max_ = 0.0;
-  find_contacts();
-  v_ = std::move(saved_v);
-  project_overlaps(max_sweeps, tolerance_rel);
-  return max_overlap_rel();
+  double worst = 0.0;
+  for (int round = 0; round < kRounds; ++round) {
+    std::vector<Vec3> saved_v = v_;
+    for (Vec3& v : v_) v.setZero();
+    refresh_bins();
+    v_max_ = 0.0;
+    find_contacts();
+    v_ = std::move(saved_v);
+    project_overlaps(max_sweeps, tolerance_rel);
+    worst = max_overlap_rel();
+    if (worst <= tolerance_rel) break;
+  }
+  return worst;
 }
 
 double World::kinetic_energy() const {
