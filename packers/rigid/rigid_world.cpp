@@ -596,8 +596,4 @@ double World::max_overlap_rel() const {
   return worst;
 }
 
-int World::loaded_contacts() const {
-  return static_cast<int>(std::count_if(prev_.begin(), prev_.end(), [](const Contact& c) { return c.lambda_n > 0; }));
-}
-
 }  // namespace packbed::rigid

@@ -101,8 +101,6 @@ class World {
   Motion motion(double speed, double long_awake) const;
   // Largest overlap / own radius over every sphere pair and wall (brute force over the cell grid).
   double max_overlap_rel() const;
-  // Contacts of the last step with a positive normal impulse (touching, load-bearing).
-  int loaded_contacts() const;
 
  private:
   struct Contact {

@@ -42,8 +42,6 @@ class SphereBins {
     scan(moving_start_, moving_, x, reach, f);
   }
 
-  double cell() const { return cell_; }
-
  private:
   int axis(double v, int k) const {
     const double c = std::clamp(std::floor((v - lo_[k]) / cell_), 0.0, static_cast<double>(dims_[k] - 1));
