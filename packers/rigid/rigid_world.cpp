@@ -59,6 +59,8 @@ int World::add(const Vec3& x, const Vec3& v, double radius, double density) {
   w_.push_back(Vec3::Zero());
   supported_.push_back(0);
   solver_slot_.push_back(0);
+  contact_begin_.push_back(0);
+  contact_end_.push_back(0);
   r_.push_back(radius);
   inv_mass_.push_back(1.0 / mass);
   awake_.push_back(1);
@@ -256,30 +258,15 @@ void World::find_contacts() {
   for_awake_in_parallel(contacts_of, contacts_);
 }
 
-inline Vec3 World::contact_velocity(const Contact& c) const {
-  return solver_v_[c.sa] - c.lever_a * solver_w_[c.sa].cross(c.n) - solver_v_[c.sb] -
-         c.lever_b * solver_w_[c.sb].cross(c.n);
-}
-
 Vec3 World::sphere_contact_velocity(const Contact& c) const {
   Vec3 u = v_[c.a] - c.lever_a * w_[c.a].cross(c.n);
   if (c.b >= 0) u -= v_[c.b] + c.lever_b * w_[c.b].cross(c.n);
   return u;
 }
 
-// A wall or a sleeping sphere does not move (and may be shared by sweeps running at once).
-inline void World::apply(const Contact& c, const Vec3& impulse) {
-  const Vec3 spin = c.n.cross(impulse);
-  solver_v_[c.sa] += c.inv_mass_a * impulse;
-  solver_w_[c.sa] -= c.spin_a * spin;
-  if (c.inv_mass_b > 0) {
-    solver_v_[c.sb] -= c.inv_mass_b * impulse;
-    solver_w_[c.sb] -= c.spin_b * spin;
-  }
-}
-
 // The previous step's impulses of the same (a, b) contact; both lists are grouped by a in
 // ascending order, so one merge walk finds them. Impacts start cold (their impulse does not repeat).
+// The solver applies these starting impulses.
 void World::warm_start() {
   std::size_t k = 0;
   for (Contact& c : contacts_) {
@@ -293,43 +280,20 @@ void World::warm_start() {
       const double limit = c.mu * c.lambda_n, norm = t.norm();
       if (norm > limit) t *= limit / norm;
       c.lambda_t = t;
-      apply(c, c.lambda_n * c.n + c.lambda_t);
       break;
     }
   }
 }
 
-// One projected Gauss–Seidel pass: per contact the normal impulse that reaches the target normal
-// velocity (never pulling), then the tangential one that stops the slip, within mu times the normal
-// one. A normal impulse does not change the tangential velocity of sphere surfaces, so both come
-// from one evaluation of the contact velocity and are applied together.
-bool World::sweep_range(std::size_t begin, std::size_t end, double tolerance) {
-  const double tolerance2 = tolerance * tolerance;
-  bool converged = true;
-  for (std::size_t k = begin; k < end; ++k) {
-    Contact& c = contacts_[k];
-    const Vec3 u = contact_velocity(c);
-    const double un = u.dot(c.n);
-    const double lambda_n = std::max(0.0, c.lambda_n + c.mass_n * (c.target - un));
-    Vec3 lambda_t = c.lambda_t - c.mass_t * (u - un * c.n);
-    const double limit = c.mu * lambda_n, norm2 = lambda_t.squaredNorm();
-    if (norm2 > limit * limit) lambda_t *= limit / std::sqrt(norm2);
-    const double dn = lambda_n - c.lambda_n;
-    const Vec3 dt_impulse = lambda_t - c.lambda_t;
-    apply(c, dn * c.n + dt_impulse);
-    c.lambda_n = lambda_n;
-    c.lambda_t = lambda_t;
-    if (dn * dn > tolerance2 || dt_impulse.squaredNorm() > tolerance2) converged = false;
-  }
-  return converged;
-}
-
-// The contacts fall into kGroups slabs across x (at quantiles of the contacts, so the slabs hold
-// alike shares) and a boundary group: a contact whose two movable spheres lie in different
-// slabs. Slabs share no movable sphere, so their sweeps can run at once in any order; the boundary
-// follows. The order within each group is the contact list's, so the solution does not depend on
-// the thread count.
-void World::group_contacts() {
+// The solver's copy of the step. The contacts fall into kGroups slabs across x (cut at quantiles
+// of the contacts, so the slabs hold alike shares) and a boundary group: a contact whose two
+// movable spheres lie in different slabs. Slabs share no movable sphere, so their sweeps can run at
+// once; the boundary follows. The awake spheres get solver slots slab by slab, in cell order within
+// a slab, so a contact's two spheres lie near each other in memory. Within a group the first
+// contact of every sphere comes first, then every second one, and so on, spheres in slot order:
+// a sphere's contacts back to back would make each update wait for the one before. The order
+// depends on the contacts alone, so the packing is the same for any thread count.
+void World::load_solver() {
   std::vector<double> xs;
   xs.reserve(contacts_.size());
   for (const Contact& c : contacts_) xs.push_back(x_[c.a].x());
@@ -346,33 +310,31 @@ void World::group_contacts() {
   auto slab = [&](std::int32_t i) {
     return static_cast<int>(std::upper_bound(splits, splits + kGroups - 1, x_[i].x()) - splits);
   };
-  // Solver slots slab by slab, ascending sphere index within a slab.
   std::vector<std::int32_t> per_slab(kGroups + 1, 0);
   for (std::int32_t i : awake_ids_) ++per_slab[slab(i) + 1];
   std::partial_sum(per_slab.begin(), per_slab.end(), per_slab.begin());
   const std::int32_t static_slot = static_cast<std::int32_t>(awake_ids_.size());
-  solver_v_.resize(static_slot + 1);
-  solver_w_.resize(static_slot + 1);
-  for (std::int32_t i : awake_ids_) {
-    const std::int32_t slot = per_slab[slab(i)]++;
-    solver_slot_[i] = slot;
-    solver_v_[slot] = v_[i];
-    solver_w_[slot] = w_[i];
+  solver_.set_bodies(static_slot);
+  std::vector<std::int32_t> by_slot(static_slot);
+  for (const SphereBins::Entry& e : bins_.moving()) {
+    if (!awake_[e.id]) continue;
+    const std::int32_t slot = per_slab[slab(e.id)]++;
+    solver_slot_[e.id] = slot;
+    by_slot[slot] = e.id;
+    solver_.set_body(slot, v_[e.id], w_[e.id]);
   }
-  solver_v_[static_slot].setZero();
-  solver_w_[static_slot].setZero();
-  // Within a group, the first contact of every sphere comes first, then every second one, and so
-  // on: the list has a sphere's contacts next to each other, and solving those back to back makes
-  // each wait for the one before (same velocities); interleaved, the processor overlaps them.
+  // Each awake sphere's run of contacts (the list is grouped by a), and each contact's group and
+  // rank in its run.
+  for (std::int32_t i : awake_ids_) contact_begin_[i] = contact_end_[i] = 0;
   std::vector<int> key(contacts_.size());
   int max_rank = 0;
   for (std::size_t k = 0, run = 0; k < contacts_.size(); ++k) {
-    Contact& c = contacts_[k];
-    c.sa = solver_slot_[c.a];
-    c.sb = c.inv_mass_b > 0 ? solver_slot_[c.b] : static_slot;
-    const int ga = slab(c.a);
+    const Contact& c = contacts_[k];
     run = k > 0 && contacts_[k - 1].a == c.a ? run + 1 : 0;
+    if (run == 0) contact_begin_[c.a] = static_cast<std::int32_t>(k);
+    contact_end_[c.a] = static_cast<std::int32_t>(k + 1);
     max_rank = std::max(max_rank, static_cast<int>(run));
+    const int ga = slab(c.a);
     key[k] = (c.inv_mass_b > 0 && slab(c.b) != ga ? kGroups : ga) * 1024 + static_cast<int>(std::min<std::size_t>(run, 1023));
   }
   const int ranks = std::min(max_rank + 1, 1024);
@@ -385,31 +347,44 @@ void World::group_contacts() {
   group_start_.resize(kGroups + 2);
   for (int g = 0; g <= kGroups + 1; ++g) group_start_[g] = start[g * ranks];
   order_.resize(contacts_.size());
-  for (std::size_t k = 0; k < contacts_.size(); ++k) order_[start[key[k]]++] = static_cast<std::int32_t>(k);
+  for (std::int32_t i : by_slot)
+    for (std::int32_t k = contact_begin_[i]; k < contact_end_[i]; ++k) order_[start[key[k]]++] = k;
+  std::vector<SolverContact>& rows = solver_.contacts();
+  rows.resize(contacts_.size());
+  for (std::size_t p = 0; p < contacts_.size(); ++p) {
+    const Contact& c = contacts_[order_[p]];
+    SolverContact& row = rows[p];
+    row.a = solver_slot_[c.a];
+    row.b = c.inv_mass_b > 0 ? solver_slot_[c.b] : static_slot;
+    row.n = c.n;
+    row.lever_a = c.lever_a;
+    row.lever_b = c.lever_b;
+    row.spin_a = c.spin_a;
+    row.spin_b = c.spin_b;
+    row.inv_mass_a = c.inv_mass_a;
+    row.inv_mass_b = c.inv_mass_b;
+    row.mass_n = c.mass_n;
+    row.mass_t = c.mass_t;
+    row.mu = c.mu;
+    row.target = c.target;
+    row.lambda_n = c.lambda_n;
+    row.lambda_t = c.lambda_t;
+  }
 }
 
-// Sweeps until converged or max_sweeps, and returns how many ran. The threads stay in one parallel
-// region for all sweeps: the slabs at once, then the boundary on one thread, a barrier after each.
-int World::solve(double tolerance, bool& all_converged) {
-  all_converged = true;
-  if (contacts_.empty()) return 0;
-  const int threads = contacts_.size() >= 1024 ? std::max(1, settings_.threads) : 1;
-  int sweeps = 0;
-  bool done = false;
-  char converged[kGroups + 1];
-#pragma omp parallel num_threads(threads)
-  while (!done) {
-#pragma omp for schedule(static, 1)
-    for (int g = 0; g < kGroups; ++g) converged[g] = sweep_range(group_start_[g], group_start_[g + 1], tolerance);
-#pragma omp single
-    {
-      converged[kGroups] = sweep_range(group_start_[kGroups], group_start_[kGroups + 1], tolerance);
-      ++sweeps;
-      all_converged = std::all_of(converged, converged + kGroups + 1, [](char c) { return c != 0; });
-      done = all_converged || sweeps >= settings_.max_sweeps;
-    }
+// The solver's impulses back into the contacts (for the warm start and the support test) and its
+// velocity changes into the spheres.
+void World::store_solver() {
+  const std::vector<SolverContact>& rows = solver_.contacts();
+  for (std::size_t p = 0; p < rows.size(); ++p) {
+    Contact& c = contacts_[order_[p]];
+    c.lambda_n = rows[p].lambda_n;
+    c.lambda_t = rows[p].lambda_t;
   }
-  return sweeps;
+  for (std::int32_t i : awake_ids_) {
+    v_[i] += solver_.velocity_change(solver_slot_[i]);
+    w_[i] += solver_.spin_change(solver_slot_[i]);
+  }
 }
 
 void World::project_overlaps(int sweeps, double tolerance_rel) {
@@ -477,19 +452,6 @@ void World::update_sleep() {
   }
 }
 
-// The sweeps ran on the contacts in group order; warm starting wants them back in list order.
-void World::keep_for_warm_start() {
-  prev_.resize(contacts_.size());
-  for (std::size_t k = 0; k < contacts_.size(); ++k) prev_[order_[k]] = contacts_[k];
-}
-
-// Contacts into group order, so that each sweep streams through memory.
-void World::sort_by_group() {
-  sorted_.resize(contacts_.size());
-  for (std::size_t k = 0; k < contacts_.size(); ++k) sorted_[k] = contacts_[order_[k]];
-  std::swap(sorted_, contacts_);
-}
-
 void World::step() {
   const double dt = settings_.dt;
   refresh_bins();
@@ -500,18 +462,14 @@ void World::step() {
     v_max_ = std::max(v_max_, v_[i].norm());
   }
   find_contacts();
-  group_contacts();
   warm_start();
-  sort_by_group();
+  load_solver();
   const double tolerance = settings_.sweep_tolerance * min_weight_impulse_;
   bool converged = true;
-  const int sweeps = solve(tolerance, converged);
+  const int sweeps = solver_.solve(group_start_, settings_.max_sweeps, tolerance, settings_.threads, converged);
+  store_solver();
   counters_.sweeps += sweeps;
   counters_.contact_solves += static_cast<std::int64_t>(sweeps) * static_cast<std::int64_t>(contacts_.size());
-  for (std::int32_t i : awake_ids_) {
-    v_[i] = solver_v_[solver_slot_[i]];
-    w_[i] = solver_w_[solver_slot_[i]];
-  }
   if (!converged) ++counters_.unconverged_steps;
   for (std::int32_t i : awake_ids_) x_[i] += v_[i] * dt;
   project_overlaps(4, 1e-9);
@@ -519,7 +477,7 @@ void World::step() {
 
   counters_.contact_steps += static_cast<std::int64_t>(contacts_.size());
   counters_.awake_sphere_steps += awake_count_;
-  keep_for_warm_start();
+  std::swap(prev_, contacts_);
   ++counters_.steps;
   time_ += dt;
 }

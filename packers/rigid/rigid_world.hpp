@@ -24,6 +24,7 @@
 
 #include "core/vec.hpp"
 #include "geometry/wall_set.hpp"
+#include "packers/rigid/contact_solver.hpp"
 #include "packers/rigid/sphere_bins.hpp"
 
 namespace packbed::rigid {
@@ -104,8 +105,6 @@ class World {
 
  private:
   struct Contact {
-    // What the sweeps read and write, first.
-    std::int32_t sa = 0, sb = 0;  // solver slots of a and b (an immovable b: the static slot)
     Vec3 n = Vec3::Zero();    // from b to a
     // Lever arms from the centres to the contact point, l_a + l_b = |x_a - x_b| (the point halfway
     // across the gap), so a pair's impulses conserve angular momentum exactly.
@@ -130,20 +129,13 @@ class World {
   void find_contacts();
   void warm_start();
   static constexpr int kGroups = 4;  // slabs of contacts swept at once
-  void group_contacts();
-  int solve(double tolerance, bool& converged);
-  // One Gauss–Seidel sweep over contacts_[begin, end); true when no impulse changed by more than
-  // the tolerance.
-  bool sweep_range(std::size_t begin, std::size_t end, double tolerance);
-  void apply(const Contact& c, const Vec3& impulse);
-  // u = relative velocity of a's surface point: from the solver's copy, and from the spheres'.
-  Vec3 contact_velocity(const Contact& c) const;
+  void load_solver();
+  void store_solver();
+  // u = relative velocity of a's surface point.
   Vec3 sphere_contact_velocity(const Contact& c) const;
   void project_overlaps(int sweeps, double tolerance);
   void update_sleep();
   void set_awake(int i, bool awake);
-  void keep_for_warm_start();
-  void sort_by_group();
   // f(id, squared distance) for the spheres (awake or asleep) within reach of x.
   template <class F>
   void for_each_near(const Vec3& x, double reach, F&& f) const;
@@ -176,14 +168,14 @@ class World {
   std::vector<std::int32_t> pending_, moving_ids_;
   int resting_count_ = 0, resting_stale_ = 0;  // resting spheres at the rebuild, and woken since
 
-  std::vector<Contact> contacts_;
-  std::vector<Contact> prev_;  // last step's contacts (grouped by a, ascending) for warm starting
-  std::vector<Contact> sorted_;  // scratch of sort_by_group
-  std::vector<std::int32_t> order_, group_start_;  // contacts by sweep group, see group_contacts
-  // The sweeps work on a copy of the awake spheres' velocities laid out slab by slab (threads write
-  // apart in memory), plus a last, static slot that stays zero.
-  std::vector<Vec3> solver_v_, solver_w_;
+  std::vector<Contact> contacts_;  // grouped by a, ascending
+  std::vector<Contact> prev_;  // last step's contacts, for warm starting
+  // The sweeps run in the solver on a copy: the awake spheres slab by slab, in cell order within a
+  // slab (neighbours near in memory), and the contacts by sweep group (see load_solver).
+  ContactSolver solver_;
+  std::vector<std::int32_t> order_, group_start_;  // solver row p is contacts_[order_[p]]
   std::vector<std::int32_t> solver_slot_;  // per sphere, while awake
+  std::vector<std::int32_t> contact_begin_, contact_end_;  // per awake sphere: its run in contacts_
   std::vector<char> supported_;
   WorldCounters counters_;
 };

@@ -31,6 +31,9 @@ class SphereBins {
     fill(moving, x, r, moving_start_, moving_);
   }
 
+  // The moving spheres in cell order.
+  const std::vector<Entry>& moving() const { return moving_; }
+
   // f(entry) for each resting (moving) sphere in the cells overlapping x ± reach: a superset of
   // those within reach.
   template <class F>

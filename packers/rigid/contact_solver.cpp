@@ -1,0 +1,86 @@
+#include "packers/rigid/contact_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace packbed::rigid {
+
+void ContactSolver::set_bodies(int count) {
+  bodies_.assign(count + 1, Body{Vec3::Zero(), Vec3::Zero()});
+  start_.resize(count + 1);
+}
+
+void ContactSolver::set_body(int slot, const Vec3& v, const Vec3& w) {
+  bodies_[slot] = Body{v, w};
+}
+
+// The static slot is shared by sweeps running at once: it is read, never written.
+inline void ContactSolver::apply(const SolverContact& c, const Vec3& impulse) {
+  const Vec3 spin = c.n.cross(impulse);
+  Body& a = bodies_[c.a];
+  a.v += c.inv_mass_a * impulse;
+  a.w -= c.spin_a * spin;
+  if (c.inv_mass_b > 0) {
+    Body& b = bodies_[c.b];
+    b.v -= c.inv_mass_b * impulse;
+    b.w -= c.spin_b * spin;
+  }
+}
+
+// One pass: per contact the normal impulse that reaches the target normal velocity (never
+// pulling), then the tangential one that stops the slip, within mu times the normal one. A normal
+// impulse does not change the tangential velocity of sphere surfaces, so both come from one
+// evaluation of the contact velocity and are applied together.
+bool ContactSolver::sweep(std::size_t begin, std::size_t end, double tolerance2) {
+  bool converged = true;
+  for (std::size_t k = begin; k < end; ++k) {
+    SolverContact& c = contacts_[k];
+    const Body& a = bodies_[c.a];
+    const Body& b = bodies_[c.b];
+    const Vec3 u = a.v - c.lever_a * a.w.cross(c.n) - b.v - c.lever_b * b.w.cross(c.n);
+    const double un = u.dot(c.n);
+    const double lambda_n = std::max(0.0, c.lambda_n + c.mass_n * (c.target - un));
+    Vec3 lambda_t = c.lambda_t - c.mass_t * (u - un * c.n);
+    const double limit = c.mu * lambda_n, norm2 = lambda_t.squaredNorm();
+    if (norm2 > limit * limit) lambda_t *= limit / std::sqrt(norm2);
+    const double dn = lambda_n - c.lambda_n;
+    const Vec3 dt_impulse = lambda_t - c.lambda_t;
+    apply(c, dn * c.n + dt_impulse);
+    c.lambda_n = lambda_n;
+    c.lambda_t = lambda_t;
+    if (dn * dn > tolerance2 || dt_impulse.squaredNorm() > tolerance2) converged = false;
+  }
+  return converged;
+}
+
+int ContactSolver::solve(const std::vector<std::int32_t>& group_start, int max_sweeps, double tolerance, int threads,
+                         bool& all_converged) {
+  start_ = bodies_;
+  for (const SolverContact& c : contacts_)
+    if (c.lambda_n > 0) apply(c, c.lambda_n * c.n + c.lambda_t);
+  all_converged = true;
+  if (contacts_.empty()) return 0;
+  const int groups = static_cast<int>(group_start.size()) - 2;
+  const double tolerance2 = tolerance * tolerance;
+  threads = contacts_.size() >= 1024 ? std::max(1, threads) : 1;
+  int sweeps = 0;
+  bool done = false;
+  std::vector<char> converged(groups + 1);
+  // The threads stay in one parallel region for all sweeps: the groups at once, then the boundary
+  // on one thread, a barrier after each.
+#pragma omp parallel num_threads(threads)
+  while (!done) {
+#pragma omp for schedule(static, 1)
+    for (int g = 0; g < groups; ++g) converged[g] = sweep(group_start[g], group_start[g + 1], tolerance2);
+#pragma omp single
+    {
+      converged[groups] = sweep(group_start[groups], group_start[groups + 1], tolerance2);
+      ++sweeps;
+      all_converged = std::all_of(converged.begin(), converged.end(), [](char c) { return c != 0; });
+      done = all_converged || sweeps >= max_sweeps;
+    }
+  }
+  return sweeps;
+}
+
+}  // namespace packbed::rigid
