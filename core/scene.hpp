@@ -102,8 +102,8 @@ struct RigidParameters {
   // 4 seeds), 0.3 0.4085 and 0.5 0.4086 (2 seeds each) in a third and a fifth of the steps, but at
   // 0.2 and above small pours in narrow cells no longer settle within max_time and friction matters
   // less (tests/rigid); see bench/README.md "rigid".
-  double step_fraction = 0.1;    // largest distance a sphere moves in a step, over the smallest radius
-  int max_sweeps = 20;           // Gauss-Seidel sweeps per step, at most
+  double step_fraction = 0.3;    // largest distance a sphere moves in a step, over the smallest radius
+  int max_sweeps = 10;           // Gauss-Seidel sweeps per step, at most
   double sweep_tolerance = 1e-2; // sweeps stop when no impulse changes by more than this x m g dt
   bool sleeping = true;          // spheres at rest become obstacles until touched
   double sleep_speed = 0.0;      // [m/s]; 0 = 0.01 x sqrt(g d_min)

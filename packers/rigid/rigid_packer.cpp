@@ -154,7 +154,7 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
   const double settle_speed = world.settings().wake_speed;
   const double long_awake = 10 * st.sleep_time;
   const int rollers_allowed = std::max<int>(1, static_cast<int>(prm.settle_awake_fraction * radii.size()));
-  double quiet_since = -1.0;
+  double quiet_since = -1.0, few_awake_since = -1.0;
   for (std::int64_t s = 0; s < max_steps; ++s) {
     if (!insertion_done && s % batch_steps == 0) {
       const std::size_t want = pour::rain_count_due(pour, batches, batch_steps, dt, radii.size());
@@ -167,6 +167,17 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
       if (world.awake_count() == 0) {
         st.settled = true;
         break;
+      }
+      // A handful of spheres that keep waking each other (bouncers in a corner of floor and wall)
+      // cannot change the sleeping bed either: at most rollers_allowed awake for ten sleep times.
+      if (world.awake_count() <= rollers_allowed) {
+        if (few_awake_since < 0) few_awake_since = world.time();
+        if (world.time() - few_awake_since >= long_awake) {
+          st.settled = true;
+          break;
+        }
+      } else {
+        few_awake_since = -1.0;
       }
       const rigid::World::Motion m = world.motion(settle_speed, long_awake);
       if (m.fast == 0 && m.long_awake <= rollers_allowed) {
