@@ -5,7 +5,8 @@ namespace packbed {
 void append(TriangleMesh& mesh, const TriangleMesh& part) {
   const auto offset = static_cast<std::int32_t>(mesh.vertices.size());
   mesh.vertices.insert(mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
-  mesh.triangles.reserve(mesh.triangles.size() + part.triangles.size());
+  // No reserve(size + part): exact reserves on every append defeat the vector's geometric growth and
+  // make appending n bodies quadratic.
   for (const auto& t : part.triangles) mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }
 
