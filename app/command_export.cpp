@@ -58,7 +58,7 @@ CLI::Validator below(double lo, double hi) {
 }
 
 void add_stl_options(CLI::App& cmd, ExportOptions& o) {
-  const std::string group = "stl";
+  const std::string group = "export stl";
   cmd.add_option("--packing", o.packing,
                  "stl: the bed from this file (CSV x,y,z,r, LIGGGHTS/LAMMPS dump, or x y z r) instead of packing it")
       ->group(group);
