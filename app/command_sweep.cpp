@@ -31,7 +31,8 @@ namespace fs = std::filesystem;
 
 struct SweepOptions {
   SceneOptions scene;  // inserts and plates stay empty: they come from the grid
-  std::string inserts, plates, methods = packing_methods().front().name, out;
+  // Screening packs with rigid unless told otherwise: dem's numbers in a fraction of its time.
+  std::string inserts, plates, methods = "rigid", out;
   int threads = 0;
 };
 

@@ -120,7 +120,7 @@ const std::vector<PackingMethod>& packing_methods() {
   static const std::vector<PackingMethod> methods{
       {"drop", "fast, the default", run_drop},
       {"dem", "reference", run_dem},
-      {"rigid", "rigid spheres, first version", run_rigid},
+      {"rigid", "rigid-sphere pour, dem's porosity in a fraction of its time; the sweep default", run_rigid},
   };
   return methods;
 }

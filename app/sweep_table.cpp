@@ -96,8 +96,10 @@ SweepTable make_sweep_table(const std::vector<SweepRecord>& records) {
         break;
       }
   }
-  // Fidelity: designs packed by both drop and dem.
+  // Fidelity: designs packed by dem and by a fast method (drop when it ran, else rigid).
   SweepFidelity f;
+  const bool drop_ran = std::any_of(t.rows.begin(), t.rows.end(), [](const SweepRow& r) { return r.record.method == "drop"; });
+  f.fast = drop_ran ? "drop" : "rigid";
   std::vector<double> fast, reference;
   for (const SweepRow& a : t.rows) {
     if (!a.record.ok || a.record.method != f.fast) continue;

@@ -254,18 +254,19 @@ TEST_CASE("packbed sweep resumes: only the missing design is packed and the tabl
 TEST_CASE("packbed sweep reports designs the geometry cannot hold instead of failing", "[regression]") {
   const fs::path dir = scratch_dir() / "sweep_plates";
   fs::remove_all(dir);
-  // 16 plates leave the wedges near the axis empty (warning); 64 plates leave no room at all.
+  // 16 plates leave the wedges near the axis empty (warning); 64 plates leave no room at all. No
+  // --method: the sweep packs with rigid.
   const auto r = run_packbed("sweep --scene '" + tiny_scene() + "' --inserts 1 --plates 16,64 --out '" +
                              dir.string() + "'");
   INFO(r.err);
   REQUIRE(r.code == 0);
   const std::vector<std::string> rows = lines(slurp(dir / "sweep.csv"));
   REQUIRE(rows.size() == 3);
-  CHECK(rows[1].find("1,16,drop,ok,") != std::string::npos);
+  CHECK(rows[1].find("1,16,rigid,ok,") != std::string::npos);
   CHECK(rows[1].find("admit no particle") != std::string::npos);
-  CHECK(rows[2].find("1,64,drop,failed,") != std::string::npos);
+  CHECK(rows[2].find("1,64,rigid,failed,") != std::string::npos);
   CHECK(rows[2].find("plates.count") != std::string::npos);
-  CHECK(r.out.find("i1_p64_drop: not packed") != std::string::npos);
+  CHECK(r.out.find("i1_p64_rigid: not packed") != std::string::npos);
   const auto j = nlohmann::json::parse(slurp(dir / "sweep.json"));
   CHECK(j["designs"][1]["status"] == "failed");
   CHECK(j["fidelity"].is_null());
