@@ -15,8 +15,8 @@ void add_sweep_command(CLI::App& app);    // app/command_sweep.cpp
 void add_calibrate_command(CLI::App& app);  // app/command_calibrate.cpp
 void add_export_command(CLI::App& app);     // app/command_export.cpp
 
-// The root run `packbed --method dem|drop ...`: pack, analyse, print a summary, write `out` if given.
-// Implemented in app/command_pack.cpp.
-int run_pack(const SceneOptions& options, const std::string& method, int threads, const std::string& out);
+// The root run `packbed --method drop|dem|rigid ... [--repeat K]`: pack (K seeds), analyse, print a
+// summary, write `out` if given. Implemented in app/command_pack.cpp.
+int run_pack(const SceneOptions& options, const std::string& method, int threads, const std::string& out, int repeat);
 
 }  // namespace packbed

@@ -14,12 +14,15 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("packbed ") + PACKBED_VERSION);
   SceneOptions scene;
   std::string method = packing_methods().front().name, out;
-  int threads = 0;
+  int threads = 0, repeat = 1;
   add_scene_options(app, scene);
   app.add_option("--method", method, "packer: " + packing_methods_help())
       ->check(CLI::IsMember(packing_method_names()));
   add_threads_option(app, threads, "threads (0 = all cores)");
   app.add_option("--out", out, "write particles, report and profiles into this directory");
+  app.add_option("--repeat", repeat,
+                 "pour K times with seeds seed .. seed+K-1, spread over the cores; report.json porosity.ensemble "
+                 "has the mean, std and standard error over the seeds (the other seeds' files go to seed_S/)");
   add_check_command(app);
   add_analyse_command(app);
   add_compare_command(app);
@@ -31,7 +34,7 @@ int main(int argc, char** argv) {
   install_stage_cleanup();
   try {
     app.parse(argc, argv);
-    if (app.get_subcommands().empty()) return run_pack(scene, method, threads, out);
+    if (app.get_subcommands().empty()) return run_pack(scene, method, threads, out, repeat);
     return 0;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

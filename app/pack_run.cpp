@@ -196,6 +196,7 @@ void print_scene_notes(const Scene& scene, const std::string& method) {
 nlohmann::json report_json(const PackRun& run) {
   nlohmann::json report = run.analysis_error.empty() ? to_json(run.analysis) : nlohmann::json::object();
   if (!run.analysis_error.empty()) report["analysis_failed"] = run.analysis_error;
+  if (!run.ensemble.is_null()) report["porosity"]["ensemble"] = run.ensemble;
   if (!run.pour_error.empty()) report["pour_incomplete"] = run.pour_error;
   report["packbed_version"] = PACKBED_VERSION;
   report["method"] = run.method;
@@ -258,6 +259,10 @@ void print_summary(std::ostream& out, const PackRun& run) {
       << " ± " << porosity["bulk"]["std"].get<double>() << " over "
       << porosity["windows"].size() << " windows (analysis " << std::setprecision(3)
       << run.analyse_s << " s)\n";
+  if (run.ensemble.is_null()) return;
+  const nlohmann::json& e = run.ensemble;
+  out << "over " << e["k"].get<int>() << " seeds: bulk porosity " << std::setprecision(4) << e["mean"].get<double>()
+      << " ± " << e["std"].get<double>() << " (standard error " << e["stderr"].get<double>() << ")\n";
 }
 
 void write_analysis_files(OutputDir& out, const PackRun& run, const std::string& prefix) {

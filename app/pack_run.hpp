@@ -28,6 +28,8 @@ struct PackRun {
   std::string pour_error;
   // Empty when the analysis succeeded; else why it failed (the packing is still kept and written).
   std::string analysis_error;
+  // With --repeat: the seed ensemble this run heads (report.json porosity.ensemble), else null.
+  nlohmann::json ensemble;
 };
 
 // Exit codes of a packing command (README, "Exit codes").

@@ -8,6 +8,7 @@
 #include "geometry/wall_set.hpp"
 #include "porosity/bed_level.hpp"
 #include "porosity/cell_index.hpp"
+#include "porosity/sample_stats.hpp"
 #include "porosity/cell_section.hpp"
 #include "porosity/correlations.hpp"
 #include "porosity/monte_carlo.hpp"
@@ -27,20 +28,6 @@ std::string mm(double v) {
   s.precision(4);
   s << v * 1e3 << " mm";
   return s.str();
-}
-
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
-double sample_std(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  const double m = mean(v);
-  double s = 0.0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
 // Whether the sphere's horizontal footprint can reach the cell (annulus and angular interval).
@@ -274,7 +261,7 @@ void exact_porosities(AnalysisReport& rep, const std::vector<double>& window_sol
     values.push_back(win.exact_porosity);
     if (std::isnan(win.exact_porosity)) impossible.push_back("window " + std::to_string(w + 1));
   }
-  rep.exact_bulk_mean = mean(values);
+  rep.exact_bulk_mean = sample_mean(values);
   rep.exact_bulk_std = sample_std(values);
   for (std::size_t k = 0; k < rep.cells.size(); ++k) {
     CellPorosity& cp = rep.cells[k];
@@ -339,7 +326,7 @@ void monte_carlo_windows(AnalysisReport& rep, const Context& cx) {
     var_sum += res.standard_error * res.standard_error;
     rep.mc_points += res.points;
   }
-  rep.mc_bulk_mean = mean(values);
+  rep.mc_bulk_mean = sample_mean(values);
   rep.mc_bulk_std = sample_std(values);
   rep.mc_standard_error = std::sqrt(var_sum) / nw;
   rep.bulk_mean = *rep.mc_bulk_mean;

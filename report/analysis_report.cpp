@@ -6,6 +6,22 @@
 
 namespace packbed {
 
+nlohmann::json to_json(const SeedEnsemble& e) {
+  auto stats = [](const SampleStats& s, const std::vector<double>& values) {
+    return nlohmann::json{{"mean", s.mean}, {"std", s.std}, {"stderr", s.standard_error}, {"k", s.n}, {"values", values}};
+  };
+  nlohmann::json j = stats(e.bulk_stats, e.bulk);
+  j["seeds"] = e.seeds;
+  nlohmann::json cells = nlohmann::json::array();
+  for (const CellEnsemble& c : e.cells) {
+    nlohmann::json cell = stats(c.porosity, c.values);
+    cell["name"] = c.name;
+    cells.push_back(std::move(cell));
+  }
+  j["cells"] = std::move(cells);
+  return j;
+}
+
 nlohmann::json to_json(const AnalysisReport& r) {
   using nlohmann::json;
   json por;

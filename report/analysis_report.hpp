@@ -7,11 +7,16 @@
 #include <nlohmann/json.hpp>
 
 #include "porosity/analysis.hpp"
+#include "porosity/seed_ensemble.hpp"
 
 namespace packbed {
 
 // The "porosity", "structure", "correlations" and "permeability" objects of report.json.
 nlohmann::json to_json(const AnalysisReport& report);
+
+// report.json's porosity.ensemble: mean, std, stderr, k, the seeds and per-seed values, and the
+// same per cell.
+nlohmann::json to_json(const SeedEnsemble& ensemble);
 
 void write_profile_csv(std::ostream& out, const AnalysisReport& report);  // distance_m,porosity
 void write_rdf_csv(std::ostream& out, const AnalysisReport& report);      // r_m,g
