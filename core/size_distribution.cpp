@@ -33,6 +33,13 @@ double min_diameter(const SizeDistribution& sizes) {
   return sizes.classes.empty() ? 0.0 : d;
 }
 
+std::size_t nearest_class(const SizeDistribution& sizes, double diameter) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < sizes.classes.size(); ++k)
+    if (std::fabs(sizes.classes[k].diameter - diameter) < std::fabs(sizes.classes[best].diameter - diameter)) best = k;
+  return best;
+}
+
 double max_diameter(const SizeDistribution& sizes) {
   double d = 0;
   for (const SizeClass& c : sizes.classes) d = std::max(d, c.diameter);

@@ -1,5 +1,6 @@
 #pragma once
 // Particle size distributions: summary figures and the reproducible list of radii for a run.
+#include <cstddef>
 #include <vector>
 
 #include "core/scene.hpp"
@@ -14,6 +15,10 @@ double mean_diameter(const SizeDistribution& sizes);  // number-weighted [m]
 double min_diameter(const SizeDistribution& sizes);
 double max_diameter(const SizeDistribution& sizes);
 double mean_particle_volume(const SizeDistribution& sizes);  // number-weighted [m^3]
+
+// The class whose diameter is nearest `diameter` (ties to the lower index; 0 with no classes): which
+// class a sphere read from a file belongs to, whose radius need not match a class exactly.
+std::size_t nearest_class(const SizeDistribution& sizes, double diameter);
 
 // Exact number of particles per class for `count` particles: largest-remainder rounding of
 // count * number fraction (ties to the lower class index), so the totals always add up.
