@@ -6,9 +6,7 @@
 #include <sstream>
 
 namespace packbed {
-namespace {
 
-// Tick step of 1, 2 or 5 times a power of ten giving about five ticks.
 double tick_step(double span) {
   if (!(span > 0)) return 1.0;
   const double raw = span / 5, p = std::pow(10.0, std::floor(std::log10(raw)));
@@ -17,23 +15,22 @@ double tick_step(double span) {
   return 10 * p;
 }
 
-std::string escape(const std::string& s) {
+std::string svg_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     if (c == '&') out += "&amp;";
     else if (c == '<') out += "&lt;";
     else if (c == '>') out += "&gt;";
+    else if (c == '"') out += "&quot;";
     else out += c;
   }
   return out;
 }
 
-const char* colour(std::size_t k) {
+const char* series_colour(std::size_t k) {
   static const char* palette[] = {"#1f5fa8", "#c0392b", "#27ae60", "#8e44ad", "#d68910", "#17a589", "#566573"};
   return palette[k % (sizeof palette / sizeof palette[0])];
 }
-
-}  // namespace
 
 std::string plot_svg(const std::vector<PlotSeries>& series, const PlotSpec& spec) {
   bool legend = false;
@@ -62,7 +59,7 @@ std::string plot_svg(const std::vector<PlotSeries>& series, const PlotSpec& spec
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   s << "<text x=\"" << (left + W - right) / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">"
-    << escape(spec.title) << "</text>\n";
+    << svg_escape(spec.title) << "</text>\n";
   s << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << W - left - right << "\" height=\""
     << H - top - bottom << "\" fill=\"none\" stroke=\"black\"/>\n";
   const double xs = tick_step(x1 - x0), ys = tick_step(y1 - y0);
@@ -75,9 +72,9 @@ std::string plot_svg(const std::vector<PlotSeries>& series, const PlotSpec& spec
       << "\" stroke=\"black\"/><text x=\"" << left - 8 << "\" y=\"" << py(v) + 4 << "\" text-anchor=\"end\">"
       << (std::abs(v) < 1e-12 * ys ? 0.0 : v) << "</text>\n";
   s << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 12 << "\" text-anchor=\"middle\">"
-    << escape(spec.x_label) << "</text>\n";
+    << svg_escape(spec.x_label) << "</text>\n";
   s << "<text x=\"16\" y=\"" << (top + H - bottom) / 2 << "\" text-anchor=\"middle\" transform=\"rotate(-90 16 "
-    << (top + H - bottom) / 2 << ")\">" << escape(spec.y_label) << "</text>\n";
+    << (top + H - bottom) / 2 << ")\">" << svg_escape(spec.y_label) << "</text>\n";
   // Clip the data to the frame so a fixed y range cannot spill over the axes.
   s << "<clipPath id=\"frame\"><rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << W - left - right
     << "\" height=\"" << H - top - bottom << "\"/></clipPath>\n<g clip-path=\"url(#frame)\">\n";
@@ -85,7 +82,7 @@ std::string plot_svg(const std::vector<PlotSeries>& series, const PlotSpec& spec
     const PlotSeries& ser = series[k];
     const std::size_t n = std::min(ser.x.size(), ser.y.size());
     if (ser.line && n > 1) {
-      s << "<polyline fill=\"none\" stroke=\"" << colour(k) << "\" stroke-width=\"1.4\""
+      s << "<polyline fill=\"none\" stroke=\"" << series_colour(k) << "\" stroke-width=\"1.4\""
         << (ser.dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
       for (std::size_t i = 0; i < n; ++i)
         if (std::isfinite(ser.x[i]) && std::isfinite(ser.y[i]))
@@ -96,17 +93,17 @@ std::string plot_svg(const std::vector<PlotSeries>& series, const PlotSpec& spec
       for (std::size_t i = 0; i < n; ++i)
         if (std::isfinite(ser.x[i]) && std::isfinite(ser.y[i]))
           s << "<circle cx=\"" << px(ser.x[i] * spec.x_scale) << "\" cy=\"" << py(ser.y[i])
-            << "\" r=\"3.5\" fill=\"" << colour(k) << "\"/>\n";
+            << "\" r=\"3.5\" fill=\"" << series_colour(k) << "\"/>\n";
   }
   s << "</g>\n";
   for (std::size_t k = 0; legend && k < series.size(); ++k) {
     const double ly = top + 14 + 18 * static_cast<double>(k), lx = W - right + 12;
     s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 22 << "\" y2=\"" << ly << "\" stroke=\""
-      << colour(k) << "\" stroke-width=\"2\"" << (series[k].dashed ? " stroke-dasharray=\"6 4\"" : "")
+      << series_colour(k) << "\" stroke-width=\"2\"" << (series[k].dashed ? " stroke-dasharray=\"6 4\"" : "")
       << (series[k].line ? "" : " stroke-opacity=\"0\"") << "/>";
     if (series[k].markers)
-      s << "<circle cx=\"" << lx + 11 << "\" cy=\"" << ly << "\" r=\"3.5\" fill=\"" << colour(k) << "\"/>";
-    s << "<text x=\"" << lx + 28 << "\" y=\"" << ly + 4 << "\">" << escape(series[k].label) << "</text>\n";
+      s << "<circle cx=\"" << lx + 11 << "\" cy=\"" << ly << "\" r=\"3.5\" fill=\"" << series_colour(k) << "\"/>";
+    s << "<text x=\"" << lx + 28 << "\" y=\"" << ly + 4 << "\">" << svg_escape(series[k].label) << "</text>\n";
   }
   s << "</svg>\n";
   return s.str();
