@@ -23,14 +23,18 @@ double outer_wall_edge(const Scene& scene, double face) { return std::max(face, 
 
 // Where a cell's porosity is written: its middle radius at its middle angle; a whole annulus at 45
 // degrees, the innermost disk at the axis, an innermost wedge at 0.6 of its radius (its narrow end is
-// at the axis).
+// at the axis). The room there sizes the label.
 void place_label(const RegionCell& cell, CellCut& cut) {
   double rho = 0.5 * (cell.r_min + cell.r_max), theta = M_PI / 4;
+  cut.label_room = cell.r_max - cell.r_min;
   if (cell.split) {
     theta = 0.5 * (cell.theta_min + cell.theta_max);
     if (cell.r_min == 0.0) rho = 0.6 * cell.r_max;
+    const double across = rho * (cell.theta_max - cell.theta_min) - 2 * cell.half_thickness;
+    cut.label_room = std::max(0.0, std::min(cut.label_room, across));
   } else if (cell.r_min == 0.0) {
     rho = 0.0;
+    cut.label_room = 2 * cell.r_max;
   }
   cut.label_x = rho * std::cos(theta);
   cut.label_y = rho * std::sin(theta);

@@ -47,6 +47,7 @@ struct CellCut {
   double solid_area = 0.0;  // [m^2] of the discs inside it (wall material excluded)
   double porosity = 0.0;    // 1 - solid / free
   double label_x = 0.0, label_y = 0.0;  // a point inside the cell for its label [m]
+  double label_room = 0.0;  // [m] the cell's width there: the smaller of its radial and its angular width
 };
 
 struct HorizontalSection {

@@ -52,18 +52,22 @@ void disc(std::ostream& s, const porosity::SectionDisc& d) {
     << "\" fill=\"" << series_colour(d.size_class) << "\"/>\n";
 }
 
-// A volume-less wall is a hairline; a thick one is drawn to scale.
-const char* hairline() { return " stroke-width=\"1.2\" vector-effect=\"non-scaling-stroke\""; }
+// A volume-less wall is a hairline 1.2 px wide, given in the panel's millimetres (renderers that ignore
+// vector-effect would otherwise scale a fixed stroke); a thick wall is drawn to scale.
+struct Hairline {
+  double mm;
+};
+std::ostream& operator<<(std::ostream& s, Hairline h) { return s << " stroke-width=\"" << h.mm << "\""; }
 
 // A ring of wall material as a circle stroked as wide as the wall, about its middle radius.
-void ring(std::ostream& s, const porosity::WallRing& w) {
+void ring(std::ostream& s, const porosity::WallRing& w, Hairline hairline) {
   const double mid = 0.5 * (w.r_inner + w.r_outer) * 1e3, width = (w.r_outer - w.r_inner) * 1e3;
   s << "<circle class=\"wall\" r=\"" << mid << "\" fill=\"none\" stroke=\"" << kWallColour << "\"";
   if (width > 0) s << " stroke-width=\"" << width << "\"/>\n";
-  else s << hairline() << "/>\n";
+  else s << hairline << "/>\n";
 }
 
-void plate(std::ostream& s, const porosity::WallStrip& p) {
+void plate(std::ostream& s, const porosity::WallStrip& p, Hairline hairline) {
   const double c = std::cos(p.angle), sn = std::sin(p.angle), h = p.half_thickness * 1e3;
   auto corner = [&](double u, double v) { s << (u * c - v * sn) << ',' << (u * sn + v * c) << ' '; };
   const double u0 = p.u_min * 1e3, u1 = p.u_max * 1e3;
@@ -76,29 +80,34 @@ void plate(std::ostream& s, const porosity::WallStrip& p) {
     s << "\"/>\n";
   } else {
     s << "<line class=\"wall\" x1=\"" << u0 * c << "\" y1=\"" << u0 * sn << "\" x2=\"" << u1 * c << "\" y2=\"" << u1 * sn
-      << "\" stroke=\"" << kWallColour << "\"" << hairline() << "/>\n";
+      << "\" stroke=\"" << kWallColour << "\"" << hairline << "/>\n";
   }
 }
 
-void wall_rect(std::ostream& s, const porosity::WallRect& w) {
+void wall_rect(std::ostream& s, const porosity::WallRect& w, Hairline hairline) {
   const double s0 = w.s_min * 1e3, s1 = w.s_max * 1e3, z0 = w.z_min * 1e3, z1 = w.z_max * 1e3;
   if (s1 > s0 && z1 > z0)
     s << "<rect class=\"wall\" x=\"" << s0 << "\" y=\"" << z0 << "\" width=\"" << s1 - s0 << "\" height=\"" << z1 - z0
       << "\" fill=\"" << kWallColour << "\"/>\n";
   else
     s << "<line class=\"wall\" x1=\"" << s0 << "\" y1=\"" << z0 << "\" x2=\"" << s1 << "\" y2=\"" << z1 << "\" stroke=\""
-      << kWallColour << "\"" << hairline() << "/>\n";
+      << kWallColour << "\"" << hairline << "/>\n";
 }
 
 // Text with a white halo, readable over discs and walls.
-void label(std::ostream& s, double x, double y, const std::string& text, const char* anchor = "middle") {
-  s << "<text x=\"" << x << "\" y=\"" << y << "\" text-anchor=\"" << anchor
+void label(std::ostream& s, double x, double y, double size, const std::string& text, const char* anchor = "middle") {
+  s << "<text x=\"" << x << "\" y=\"" << y << "\" font-size=\"" << size << "\" text-anchor=\"" << anchor
     << "\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << svg_escape(text) << "</text>\n";
 }
 
+// A dashed black line over a white one, visible over discs and walls alike.
 void dashed(std::ostream& s, double x1, double y1, double x2, double y2) {
-  s << "<line class=\"plane\" x1=\"" << x1 << "\" y1=\"" << y1 << "\" x2=\"" << x2 << "\" y2=\"" << y2
-    << "\" stroke=\"black\" stroke-width=\"1\" stroke-dasharray=\"5 4\"/>\n";
+  const auto ends = [&] { s << " x1=\"" << x1 << "\" y1=\"" << y1 << "\" x2=\"" << x2 << "\" y2=\"" << y2 << "\""; };
+  s << "<line";
+  ends();
+  s << " stroke=\"white\" stroke-width=\"3\"/><line class=\"plane\"";
+  ends();
+  s << " stroke=\"black\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>\n";
 }
 
 std::string porosity_text(double p) { return std::isfinite(p) ? number_text(p, 3) : "-"; }
@@ -112,16 +121,20 @@ void horizontal_panel(std::ostream& s, const SliceFigure& f, const Layout& l) {
   s << "<g id=\"horizontal\" transform=\"translate(" << l.hx << ' ' << l.hy << ") scale(" << l.scale << ' ' << -l.scale
     << ")\">\n";
   for (const porosity::SectionDisc& d : h.discs) disc(s, d);
-  for (const porosity::WallRing& w : h.rings) ring(s, w);
-  for (const porosity::WallStrip& p : h.plates) plate(s, p);
+  for (const porosity::WallRing& w : h.rings) ring(s, w, Hairline{1.2 / l.scale});
+  for (const porosity::WallStrip& p : h.plates) plate(s, p, Hairline{1.2 / l.scale});
   s << "</g>\n";
   // The vertical plane's trace; the dot marks its end drawn on the right of the vertical panel.
   const double c = std::cos(f.vertical.angle), sn = std::sin(f.vertical.angle), e = l.edge * l.scale;
   dashed(s, l.hx - e * c, l.hy + e * sn, l.hx + e * c, l.hy - e * sn);
   s << "<circle cx=\"" << l.hx + e * c << "\" cy=\"" << l.hy - e * sn << "\" r=\"3.5\" fill=\"black\"/>\n";
-  s << "<g class=\"cell-porosity\" font-size=\"10\">\n";
-  for (const porosity::CellCut& cut : h.cells)
-    label(s, l.hx + cut.label_x * 1e3 * l.scale, l.hy - cut.label_y * 1e3 * l.scale + 3.5, porosity_text(cut.porosity));
+  // Each label as large as its cell's width allows, 7 to 14 px.
+  s << "<g class=\"cell-porosity\" font-weight=\"bold\">\n";
+  for (const porosity::CellCut& cut : h.cells) {
+    const double size = std::clamp(0.3 * cut.label_room * 1e3 * l.scale, 7.0, 14.0);
+    label(s, l.hx + cut.label_x * 1e3 * l.scale, l.hy - cut.label_y * 1e3 * l.scale + 0.35 * size, size,
+          porosity_text(cut.porosity));
+  }
   s << "</g>\n";
 }
 
@@ -135,12 +148,12 @@ void vertical_panel(std::ostream& s, const SliceFigure& f, const Layout& l) {
   s << "<g id=\"vertical\" transform=\"translate(" << l.vx << ' ' << l.vy << ") scale(" << l.scale << ' ' << -l.scale
     << ")\">\n<g clip-path=\"url(#vertical-view)\">\n";
   for (const porosity::SectionDisc& d : v.discs) disc(s, d);
-  for (const porosity::WallRect& w : v.walls) wall_rect(s, w);
+  for (const porosity::WallRect& w : v.walls) wall_rect(s, w, Hairline{1.2 / l.scale});
   s << "</g>\n</g>\n";
   const double y = l.vy - f.horizontal.z * 1e3 * l.scale, half = l.panel / 2;
   dashed(s, l.vx - half, y, l.vx + half, y);
-  s << "<g font-size=\"11\">\n";
-  label(s, l.vx - half + 4, y - 5, "z = " + mm_text(f.horizontal.z), "start");
+  s << "<g font-weight=\"bold\">\n";
+  label(s, l.vx - half + 6, y - 6, 13, "z = " + mm_text(f.horizontal.z), "start");
   s << "</g>\n";
 }
 
