@@ -18,6 +18,7 @@
 #include "packers/drop/drop_packer.hpp"
 #include "packers/rigid/rigid_packer.hpp"
 #include "report/analysis_report.hpp"
+#include "report/slice_svg.hpp"
 
 namespace packbed {
 namespace {
@@ -267,6 +268,8 @@ void write_analysis_files(OutputDir& out, const PackRun& run, const std::string&
   write_rdf_csv(out.file(prefix + "rdf.csv"), run.analysis);
   out.file(prefix + "profile.svg") << profile_svg(run.analysis);
   out.file(prefix + "rdf.svg") << rdf_svg(run.analysis);
+  out.file(prefix + "slice.svg") << slice_svg(slice_figure(run.packing, run.scene, porosity::mid_bed(run.analysis),
+                                                           porosity::default_section_angle(run.scene), "mid-bed"));
 }
 
 void write_run_files(OutputDir& out, const std::string& prefix, const PackRun& run) {

@@ -88,7 +88,8 @@ nlohmann::json plan_json(const Scene& scene);
 void print_plan(std::ostream& out, const Scene& scene);
 void print_summary(std::ostream& out, const PackRun& run);
 
-// report.json, profile.csv, rdf.csv and the SVG plots under `prefix`; the caller commits.
+// report.json, profile.csv, rdf.csv, the SVG plots and slice.svg (the cross-sections at mid-bed) under
+// `prefix`; the caller commits. Only report.json when the analysis failed (no bed span, no mid-bed).
 void write_analysis_files(OutputDir& out, const PackRun& run, const std::string& prefix = "");
 
 // particles.csv, particles.dump, particles.vtk and the analysis files (report.json only, saying what

@@ -33,7 +33,7 @@ fs::path pack_into(const std::string& name, const std::string& extra = "") {
 TEST_CASE("drop run writes the named files and report keys", "[regression]") {
   const fs::path dir = pack_into("run");
   for (const char* f : {"particles.csv", "particles.dump", "particles.vtk", "report.json", "profile.csv",
-                        "rdf.csv", "profile.svg", "rdf.svg"})
+                        "rdf.csv", "profile.svg", "rdf.svg", "slice.svg"})
     CHECK(fs::exists(dir / f));
   CHECK(slurp(dir / "particles.csv").rfind("x,y,z,r\n", 0) == 0);
   CHECK(slurp(dir / "profile.csv").rfind("distance_m,porosity", 0) == 0);
