@@ -33,6 +33,7 @@ struct PackRun {
 // Exit codes of a packing command (README, "Exit codes").
 inline constexpr int kExitAnalysisFailed = 3;  // packed and written, but the bed could not be analysed
 inline constexpr int kExitPourIncomplete = 4;  // packed, analysed and written, but the pour fell short
+inline constexpr int kExitJobsMissing = 5;     // sweep --collect: tables written, some jobs not finished
 
 // A command that cannot finish after packing (e.g. calibrate on a bed it cannot analyse): main prints
 // the message and exits with the code.

@@ -4,6 +4,7 @@
 
 #include "app/pack_run.hpp"
 #include "core/scene_echo.hpp"
+#include "porosity/cell_gap.hpp"
 #include "porosity/correlations.hpp"
 
 namespace packbed {
@@ -39,24 +40,71 @@ SweepRecord sweep_record(const PackRun& run, const std::string& key, const std::
   }
   const AnalysisReport& a = run.analysis;
   r.D_over_d = a.D_over_d;
-  double area = 0, weighted = 0;
+  std::vector<porosity::CellGap> gaps;
   for (const CellPorosity& c : a.cells) {
     r.cells.push_back({c.cell.name, c.porosity, c.accessible});
-    if (!c.accessible) continue;
-    area += c.cell.area;
-    weighted += c.cell.area * c.gap_over_d;
+    gaps.push_back({c.cell.area, c.gap_over_d, c.accessible});
   }
-  r.dprime_over_d = area > 0 ? weighted / area : a.D_over_d;
+  r.dprime_over_d = porosity::design_gap_over_d(gaps, a.D_over_d);
   r.porosity_mean = a.bulk_mean;
   r.porosity_std = a.bulk_std;
   r.jeschar = porosity::jeschar_porosity(r.dprime_over_d);
   r.sonntag = porosity::sonntag_porosity(r.dprime_over_d);
   r.de_klerk = porosity::de_klerk_porosity(r.dprime_over_d);
+  if (a.structure) {
+    r.ordered = a.structure->ordered;
+    r.crystal_fraction = a.structure->crystal_fraction;
+  }
   r.permeability = a.permeability;
   r.flow_gain_de_klerk = a.flow_gain;
   r.pack_s = run.pack_s;
   r.analyse_s = run.analyse_s;
   r.scene = to_json(run.scene);
+  return r;
+}
+
+SweepRecord sweep_record_from_report(const nlohmann::json& report, const std::string& key, const std::string& preset,
+                                     const std::string& method) {
+  SweepRecord r;
+  r.key = key;
+  r.preset = preset;
+  r.method = method;
+  r.warnings = report.at("warnings").get<std::vector<std::string>>();
+  if (report.contains("pour_incomplete"))
+    r.warnings.push_back("pour incomplete: " + report.at("pour_incomplete").get<std::string>());
+  r.scene = report.at("scene");
+  r.inserts = r.scene.at("inserts").at("count").get<int>();
+  r.plates = r.scene.at("plates").at("count").get<int>();
+  r.particles = report.at("particles").get<std::int64_t>();
+  r.pack_s = report.at("timing").at("pack_s").get<double>();
+  r.analyse_s = report.at("timing").at("analyse_s").get<double>();
+  if (report.contains("analysis_failed")) {  // as sweep_record: a rerun may pack it differently
+    r.ok = false;
+    r.retryable = true;
+    r.error = "analysis failed: " + report.at("analysis_failed").get<std::string>();
+    return r;
+  }
+  const nlohmann::json& porosity = report.at("porosity");
+  r.D_over_d = report.at("correlations").at("D_over_d").get<double>();
+  std::vector<porosity::CellGap> gaps;
+  for (const nlohmann::json& c : porosity.at("cells")) {
+    r.cells.push_back({c.at("name").get<std::string>(), number(c, "porosity"), c.at("accessible").get<bool>()});
+    gaps.push_back({c.at("area").get<double>(), c.at("gap_over_d").get<double>(), c.at("accessible").get<bool>()});
+  }
+  r.dprime_over_d = porosity::design_gap_over_d(gaps, r.D_over_d);
+  r.porosity_mean = number(porosity.at("bulk"), "mean");
+  r.porosity_std = number(porosity.at("bulk"), "std");
+  r.jeschar = porosity::jeschar_porosity(r.dprime_over_d);
+  r.sonntag = porosity::sonntag_porosity(r.dprime_over_d);
+  r.de_klerk = porosity::de_klerk_porosity(r.dprime_over_d);
+  if (report.contains("structure")) {
+    r.ordered = report.at("structure").at("ordered").get<bool>();
+    r.crystal_fraction = report.at("structure").at("crystal_fraction").get<double>();
+  }
+  const nlohmann::json& k = report.at("permeability");
+  r.permeability = k.at("bed").get<double>();
+  // The sweep gives no reference porosity, so its gain is the one against De Klerk's.
+  r.flow_gain_de_klerk = k.at(k.contains("flow_gain_vs_de_klerk_reference") ? "flow_gain_vs_de_klerk_reference" : "flow_gain").get<double>();
   return r;
 }
 
@@ -80,6 +128,8 @@ nlohmann::json to_json(const SweepRecord& r) {
           {"jeschar", number(r.jeschar)},
           {"sonntag", number(r.sonntag)},
           {"de_klerk", number(r.de_klerk)},
+          {"ordered", r.ordered ? nlohmann::json(*r.ordered) : nlohmann::json(nullptr)},
+          {"crystal_fraction", number(r.crystal_fraction)},
           {"permeability", number(r.permeability)},
           {"flow_gain_de_klerk", number(r.flow_gain_de_klerk)},
           {"pack_s", number(r.pack_s)},
@@ -107,6 +157,8 @@ SweepRecord sweep_record_from_json(const nlohmann::json& j) {
   r.jeschar = number(j, "jeschar");
   r.sonntag = number(j, "sonntag");
   r.de_klerk = number(j, "de_klerk");
+  if (j.contains("ordered") && !j.at("ordered").is_null()) r.ordered = j.at("ordered").get<bool>();
+  r.crystal_fraction = j.contains("crystal_fraction") ? number(j, "crystal_fraction") : 0.0;
   r.permeability = number(j, "permeability");
   r.flow_gain_de_klerk = number(j, "flow_gain_de_klerk");
   r.pack_s = number(j, "pack_s");

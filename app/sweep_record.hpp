@@ -3,6 +3,7 @@
 // the moment it completes, so an interrupted sweep resumes where it stopped. The table is always built
 // from these records, freshly computed or reloaded, so both give the same figures.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,10 @@ struct SweepRecord {
   double dprime_over_d = 0.0;
   double porosity_mean = 0.0, porosity_std = 0.0;
   double jeschar = 0.0, sonntag = 0.0, de_klerk = 0.0;
+  // The structure analysis' order detection (q6 bond order): empty when it did not run (records saved
+  // before the sweep analysed structure).
+  std::optional<bool> ordered;
+  double crystal_fraction = 0.0;
   double permeability = 0.0;          // Kozeny–Carman with Mehta–Hawley, free-area mean over cells [m^2]
   double flow_gain_de_klerk = 0.0;    // the analysis' gain against the De Klerk porosity of the bare container
   double pack_s = 0.0, analyse_s = 0.0;
@@ -40,6 +45,12 @@ struct SweepRecord {
 };
 
 SweepRecord sweep_record(const PackRun& run, const std::string& key, const std::string& preset);
+
+// The same record from a run's report.json (what `packbed --out` or `packbed analyse --out` wrote), for
+// a sweep run as separate jobs. `method` is the job's (an analysed LIGGGHTS dump reports "input").
+// Throws nlohmann::json::exception when the report lacks a key the record needs.
+SweepRecord sweep_record_from_report(const nlohmann::json& report, const std::string& key, const std::string& preset,
+                                     const std::string& method);
 
 nlohmann::json to_json(const SweepRecord& record);
 SweepRecord sweep_record_from_json(const nlohmann::json& j);

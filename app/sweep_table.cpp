@@ -6,6 +6,7 @@
 
 #include "app/rank_correlation.hpp"
 #include "report/svg_plot.hpp"
+#include "report/wall_fit_report.hpp"
 #include "report/table_format.hpp"
 #include "porosity/correlations.hpp"
 
@@ -120,6 +121,24 @@ SweepTable make_sweep_table(const std::vector<SweepRecord>& records) {
   return t;
 }
 
+SweepWallFit fit_sweep(const SweepTable& t, const std::string& method) {
+  std::vector<porosity::WallFitPoint> candidates;
+  for (const SweepRow& row : t.rows) {
+    const SweepRecord& r = row.record;
+    if (r.method != method) continue;
+    porosity::WallFitPoint p;
+    p.design = design_of(r);
+    p.inserts = r.inserts;
+    p.gap_over_d = r.dprime_over_d;
+    p.porosity = r.porosity_mean;
+    p.ordered = r.ordered;
+    p.crystal_fraction = r.crystal_fraction;
+    if (!r.ok) p.not_packed = r.error.empty() ? "failed" : r.error;
+    candidates.push_back(p);
+  }
+  return {method, porosity::fit_wall_correlation(porosity::select_wall_fit_points(candidates))};
+}
+
 void write_sweep_csv(std::ostream& out, const SweepTable& t) {
   out << "preset,inserts,plates,method,status,rank,dprime_over_d,porosity_mean,porosity_std,porosity_gain,"
          "permeability_m2,permeability_gain,flow_gain_de_klerk,jeschar,sonntag,de_klerk,particles,pack_s,"
@@ -147,6 +166,7 @@ void write_sweep_markdown(std::ostream& out, const SweepTable& t) {
          "without inserts (same plates, same method); k gain: Kozeny–Carman (Mehta–Hawley) permeability "
          "relative to that design. Correlations at D'/d (free-area mean over the accessible cells).\n";
   if (t.fidelity) out << "\n" << fidelity_line(*t.fidelity) << "\n";
+  if (t.fit) write_wall_fit_markdown(out, t.fit->fit, t.fit->method);
   const std::vector<std::string> n = notes(t);
   if (!n.empty()) {
     out << "\n## Notes\n\n";
@@ -157,6 +177,7 @@ void write_sweep_markdown(std::ostream& out, const SweepTable& t) {
 void write_sweep_text(std::ostream& out, const SweepTable& t) {
   write_text(out, ranked_text(t));
   if (t.fidelity) out << fidelity_line(*t.fidelity) << '\n';
+  if (t.fit) out << wall_fit_line(t.fit->fit, t.fit->method) << '\n';
   for (const std::string& line : notes(t)) out << line << '\n';
 }
 
@@ -195,6 +216,10 @@ std::string sweep_svg(const SweepTable& t) {
     series.push_back(s);
     series.push_back(k);
   }
+  if (t.fit && t.fit->fit.ok) {
+    series.push_back(wall_fit_series(t.fit->fit));
+    series.back().label = "fit (" + t.fit->method + ")";
+  }
   return plot_svg(series, {"Bulk porosity against D'/d", "D'/d", "porosity", 1.0, std::nullopt, std::nullopt});
 }
 
@@ -218,6 +243,10 @@ nlohmann::json sweep_json(const SweepTable& t) {
                        {"max_abs_error_design", t.fidelity->max_error_design}};
   else
     out["fidelity"] = nullptr;
+  if (t.fit) {
+    out["fit"] = to_json(t.fit->fit);
+    out["fit"]["method"] = t.fit->method;
+  }
   return out;
 }
 

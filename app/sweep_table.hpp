@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/sweep_record.hpp"
+#include "porosity/wall_correlation_fit.hpp"
 
 namespace packbed {
 
@@ -28,23 +29,34 @@ struct SweepFidelity {
   std::string max_error_design;    // where it occurs ("i3_p8")
 };
 
+// `sweep --fit`: the wall correlation fitted to one method's porosities.
+struct SweepWallFit {
+  std::string method;
+  porosity::WallFit fit;
+};
+
 struct SweepTable {
   std::vector<SweepRow> rows;               // in the order given (the grid order)
   std::optional<SweepFidelity> fidelity;    // when some design was packed by both drop and dem
+  std::optional<SweepWallFit> fit;          // when asked for (fit_sweep)
 };
 
 // records in grid order; a key with a method suffix ("_drop") pairs designs across methods.
 SweepTable make_sweep_table(const std::vector<SweepRecord>& records);
+
+// The wall correlation fitted to the rows of `method` (porosity/wall_correlation_fit.hpp: designs with
+// inserts, D'/d <= 8, ordered ones left out), read from the records' own D'/d and order flag.
+SweepWallFit fit_sweep(const SweepTable& table, const std::string& method);
 
 // sweep.csv, one row per design and method (grid order):
 // preset,inserts,plates,method,status,rank,dprime_over_d,porosity_mean,porosity_std,porosity_gain,
 // permeability_m2,permeability_gain,flow_gain_de_klerk,jeschar,sonntag,de_klerk,particles,pack_s,
 // analyse_s,warnings,error
 void write_sweep_csv(std::ostream& out, const SweepTable& table);
-// Ranked (per method, most porous first), then fidelity, then failed designs and warnings.
+// Ranked (per method, most porous first), then fidelity, the fit, then failed designs and warnings.
 void write_sweep_markdown(std::ostream& out, const SweepTable& table);
 void write_sweep_text(std::ostream& out, const SweepTable& table);
-// Porosity against D'/d per method, with the Jeschar, Sonntag and De Klerk curves.
+// Porosity against D'/d per method, with the Jeschar, Sonntag and De Klerk curves (and the fit).
 std::string sweep_svg(const SweepTable& table);
 nlohmann::json sweep_json(const SweepTable& table);
 

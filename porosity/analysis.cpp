@@ -7,6 +7,7 @@
 #include "core/input_error.hpp"
 #include "geometry/wall_set.hpp"
 #include "porosity/bed_level.hpp"
+#include "porosity/cell_gap.hpp"
 #include "porosity/cell_index.hpp"
 #include "porosity/cell_section.hpp"
 #include "porosity/correlations.hpp"
@@ -391,7 +392,7 @@ void correlations_and_permeability(AnalysisReport& rep, const Context& cx) {
   const double ds = rep.sauter_diameter;
   double flow = 0.0, flow_corr = 0.0, area_sum = 0.0;
   for (CellPorosity& cp : rep.cells) {
-    cp.gap = 2 * cp.cell.max_radius;
+    cp.gap = porosity::cell_gap(cp.cell);
     cp.gap_over_d = cp.gap / d;
     if (cp.gap_over_d > 0) {
       cp.jeschar = porosity::jeschar_porosity(cp.gap_over_d);
