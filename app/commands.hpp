@@ -14,6 +14,7 @@ void add_compare_command(CLI::App& app);  // app/command_compare.cpp
 void add_sweep_command(CLI::App& app);    // app/command_sweep.cpp
 void add_calibrate_command(CLI::App& app);  // app/command_calibrate.cpp
 void add_export_command(CLI::App& app);     // app/command_export.cpp
+void add_estimate_command(CLI::App& app);   // app/command_estimate.cpp
 
 // The root run `packbed --method dem|drop ...`: pack, analyse, print a summary, write `out` if given.
 // Implemented in app/command_pack.cpp.

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add_sweep_command(app);
   add_calibrate_command(app);
   add_export_command(app);
+  add_estimate_command(app);
   app.require_subcommand(0, 1);
 
   install_stage_cleanup();

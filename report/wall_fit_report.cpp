@@ -71,6 +71,14 @@ WallFit wall_fit_from_json(const nlohmann::json& j, const std::string& key) {
     f.residual_std = j.at("residual_std").get<double>();
     f.gap_over_d_min = j.at("dprime_over_d_range").at(0).get<double>();
     f.gap_over_d_max = j.at("dprime_over_d_range").at(1).get<double>();
+    for (const nlohmann::json& p : j.at("points_used")) {
+      WallFitPoint point;
+      point.design = p.at("design").get<std::string>();
+      point.inserts = p.at("inserts").get<int>();
+      point.gap_over_d = p.at("dprime_over_d").get<double>();
+      point.porosity = p.at("porosity").get<double>();
+      f.points.used.push_back(point);
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(key, std::string("its fit object is incomplete: ") + e.what());
   }
