@@ -448,7 +448,7 @@ void add_sweep_command(CLI::App& app) {
   preset->excludes(scene);
   sweep->add_option("--inserts", o->inserts, "insert counts: a range 0..7, a list 0,3,6, or both");
   sweep->add_option("--plates", o->plates, "plate counts: a range or a list, e.g. 0,4,8,16");
-  sweep->add_option("--method", o->methods, joined(packing_method_names()) + " or a comma list (default " + o->methods + ")");
+  sweep->add_option("--method", o->methods, joined(packing_method_names()) + " or a comma list (default " + o->methods + "); liggghts with --emit-jobs");
   add_scene_overrides(*sweep, s);
   add_threads_option(*sweep, o->threads,
                      "designs packed at once (0 = all cores); each run is single-threaded. With --emit-jobs: "
