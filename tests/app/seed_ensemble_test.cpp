@@ -56,7 +56,7 @@ TEST_CASE("seed_ensemble: mean, sample std and standard error over the seeds, pe
   CHECK_THROWS(packbed::seed_ensemble({7, 8, 9, 10}, ptrs));
 }
 
-TEST_CASE("--repeat 3 pours seeds s..s+2, reports their ensemble and writes every pour", "[regression]") {
+TEST_CASE("packbed --repeat 3 pours seeds s..s+2, reports their ensemble and writes every pour", "[regression]") {
   const nlohmann::json report = repeat_into("repeat3", "--repeat 3 --threads 1");
   const nlohmann::json& e = report["porosity"]["ensemble"];
   REQUIRE(e["k"] == 3);
@@ -84,14 +84,14 @@ TEST_CASE("--repeat 3 pours seeds s..s+2, reports their ensemble and writes ever
   CHECK(e["cells"].size() == report["porosity"]["cells"].size());
 }
 
-TEST_CASE("--repeat gives the same ensemble with the pours side by side or one after another", "[regression]") {
+TEST_CASE("packbed --repeat gives the same ensemble with the pours side by side or one after another", "[regression]") {
   const nlohmann::json one = repeat_into("repeat_t1", "--repeat 3 --threads 1");
   const nlohmann::json two = repeat_into("repeat_t2", "--repeat 3 --threads 2");
   CHECK(one["porosity"]["ensemble"]["values"] == two["porosity"]["ensemble"]["values"]);
   CHECK(one["porosity"]["ensemble"]["cells"] == two["porosity"]["ensemble"]["cells"]);
 }
 
-TEST_CASE("--repeat 0 is refused before packing, naming the option, with nothing written", "[regression]") {
+TEST_CASE("packbed --repeat 0 is refused before packing, naming the option, with nothing written", "[regression]") {
   const fs::path dir = scratch_dir() / "repeat0";
   fs::remove_all(dir);
   const auto r = run_packbed("--method drop --scene '" + small_scene + "' --repeat 0 --out '" + dir.string() + "'");
