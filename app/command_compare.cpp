@@ -15,6 +15,7 @@
 #include "report/svg_plot.hpp"
 #include "app/pack_run.hpp"
 #include "app/progress_bar.hpp"
+#include "app/seed_runs.hpp"
 #include "app/sweep_grid.hpp"
 #include "core/input_error.hpp"
 #include "core/joined.hpp"
@@ -97,7 +98,7 @@ void add_compare_command(CLI::App& app) {
   struct Options {
     SceneOptions scene;
     std::string methods = joined(packing_method_names(), ","), out;
-    int threads = 0;
+    int threads = 0, repeat = 1;
   };
   auto options = std::make_shared<Options>();
   CLI::App* compare = app.add_subcommand(
@@ -106,10 +107,14 @@ void add_compare_command(CLI::App& app) {
   compare->add_option("--methods", options->methods,
                       "comma-separated: " + joined(compare_methods()) + " (default " + options->methods + ")");
   add_threads_option(*compare, options->threads, "threads per run (0 = all cores)");
+  compare->add_option("--repeat", options->repeat,
+                      "pour each method K times (seeds seed .. seed+K-1): porosity over the seeds, the error with "
+                      "its standard error and whether it is within noise; further seeds in <method>_seed_S/");
   compare->add_option("--out", options->out, "write compare.md, compare.csv, profiles.svg and <method>/ here")
       ->required();
   compare->callback([options] {
     const std::vector<std::string> methods = parse_method_list(options->methods, "--methods", compare_methods());
+    check_repeat(options->repeat);
     const Scene scene = load_scene(options->scene);
     check_output_dir(options->out, "compare");
     for (const Note& a : scene.assumptions) std::cerr << "packbed: assumed: " << a.text << "\n";
@@ -138,12 +143,18 @@ void add_compare_command(CLI::App& app) {
         continue;
       }
       std::cerr << "packbed: compare: packing with " << method << "\n";
-      runs.push_back(pack_and_analyse(scene, method, options->threads, make_progress_bar(method)));
-      print_analysis_warnings(runs.back().analysis);
-      if (runs.back().analysis_error.empty())
-        entries.push_back(compare_entry(runs.back()));
+      std::vector<PackRun> seed_runs;
+      if (options->repeat == 1)
+        seed_runs.push_back(pack_and_analyse(scene, method, options->threads, make_progress_bar(method)));
       else
-        entries.push_back(skipped_entry(method, "analysis failed: " + runs.back().analysis_error));
+        seed_runs = pack_seeds(scene, method, options->repeat, options->threads);
+      if (seed_runs.size() > 1) seed_runs.front().ensemble = ensemble_json(seed_runs);
+      print_analysis_warnings(seed_runs.front().analysis);
+      if (seed_runs.front().analysis_error.empty())
+        entries.push_back(compare_entry(seed_runs));
+      else
+        entries.push_back(skipped_entry(method, "analysis failed: " + seed_runs.front().analysis_error));
+      for (PackRun& r : seed_runs) runs.push_back(std::move(r));
     }
     const CompareTable table = make_compare_table(entries);
     std::cout << "scene " << scene.name << ", seed " << scene.seed << "\n";
@@ -154,8 +165,10 @@ void add_compare_command(CLI::App& app) {
     OutputDir out(options->out, "compare");
     std::vector<const PackRun*> analysed;
     for (const PackRun& run : runs) {
-      write_run_files(out, run.method + "/", run);
-      if (run.analysis_error.empty()) analysed.push_back(&run);
+      // The first seed in <method>/, further seeds beside it.
+      const bool first_seed = run.scene.seed == scene.seed;
+      write_run_files(out, run.method + (first_seed ? "" : "_seed_" + std::to_string(run.scene.seed)) + "/", run);
+      if (run.analysis_error.empty() && first_seed) analysed.push_back(&run);
     }
     write_compare_csv(out.file("compare.csv"), table);
     std::ostream& md = out.file("compare.md");

@@ -212,3 +212,44 @@ TEST_CASE("packbed compare: a liggghts that fails is noted and the other methods
   CHECK(fs::exists(dir / "drop" / "report.json"));
   CHECK(slurp(dir / "liggghts" / "deck" / "liggghts.out").find("ERROR: stand-in") != std::string::npos);
 }
+
+TEST_CASE("compare table over seeds: the error's standard error and whether it is within noise", "[unit]") {
+  std::vector<CompareEntry> entries = {entry("drop", 0.4500, 0.1, {}), entry("dem", 0.4100, 100, {}),
+                                       entry("rigid", 0.4109, 10, {})};
+  for (CompareEntry& e : entries) e.seeds = 4;
+  entries[0].porosity_stderr = 0.0004;
+  entries[1].porosity_stderr = 0.0003;
+  entries[2].porosity_stderr = 0.0004;
+  const CompareTable t = make_compare_table(entries);
+  REQUIRE(t.reference == "dem");
+  CHECK(t.rows[1].error_stderr == 0.0);  // the reference against itself
+  CHECK(t.rows[0].error_stderr == Approx(0.0005).epsilon(1e-12));  // hypot(0.0004, 0.0003)
+  CHECK_FALSE(t.rows[0].within_noise);  // 0.04 is 80 standard errors
+  CHECK(t.rows[2].error_stderr == Approx(0.0005).epsilon(1e-12));
+  CHECK(t.rows[2].within_noise);  // 0.0009 below 2 x 0.0005
+  std::ostringstream text;
+  write_compare_text(text, t);
+  CHECK(text.str().find("+0.0009 ± 0.0005 (within noise)") != std::string::npos);
+  CHECK(text.str().find("+0.0400 ± 0.0005") != std::string::npos);
+}
+
+TEST_CASE("packbed compare --repeat 3: the seeds' statistics in the table, every seed's run written", "[regression]") {
+  const fs::path dir = scratch_dir() / "compare_repeat";
+  fs::remove_all(dir);
+  const auto r = run_packbed("compare --scene '" + tiny_scene() + "' --methods drop --repeat 3 --threads 2 --out '" +
+                             dir.string() + "'");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  auto rows = read_table(dir / "compare.csv");
+  auto& drop = rows["drop"];
+  CHECK(drop["seeds"] == "3");
+  const auto report = nlohmann::json::parse(slurp(dir / "drop" / "report.json"));
+  const nlohmann::json& e = report["porosity"]["ensemble"];
+  CHECK(std::stod(drop["porosity_mean"]) == e["mean"].get<double>());
+  CHECK(std::stod(drop["porosity_std"]) == e["std"].get<double>());
+  CHECK(std::stod(drop["porosity_stderr"]) == e["stderr"].get<double>());
+  for (int seed : {6, 7}) {  // the tiny scene's seed is 5
+    const auto other = nlohmann::json::parse(slurp(dir / ("drop_seed_" + std::to_string(seed)) / "report.json"));
+    CHECK(other["seed"] == seed);
+  }
+}
