@@ -80,16 +80,6 @@ std::string first_difference(const nlohmann::json& saved, const nlohmann::json& 
   return "";
 }
 
-std::optional<nlohmann::json> read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return std::nullopt;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;  // a torn or foreign file: treat as missing
-  }
-}
-
 void save_record(const fs::path& designs, const SweepRecord& r) {
   write_file_atomically(designs / (r.key + ".json"), to_json(r).dump(1) + "\n");
 }
@@ -240,7 +230,7 @@ void run_sweep(const SweepOptions& o, Grid& g) {
   const nlohmann::json& args = g.args;
   const fs::path dir(o.out), designs = dir / "designs", args_file = dir / "sweep_args.json";
   if (fs::exists(args_file)) {
-    const std::optional<nlohmann::json> saved = read_json(args_file);
+    const std::optional<nlohmann::json> saved = read_json_file(args_file);
     const std::string diff = saved ? first_difference(*saved, args) : std::string("its sweep_args.json is unreadable");
     if (!diff.empty())
       throw InputError("--out", o.out + " holds a sweep with other arguments (" + diff +
@@ -252,7 +242,7 @@ void run_sweep(const SweepOptions& o, Grid& g) {
   // Reuse saved jobs; a saved job made from another scene means the directory belongs to another sweep.
   int resumed = 0;
   for (Job& job : jobs) {
-    const std::optional<nlohmann::json> saved = read_json(designs / (job.key + ".json"));
+    const std::optional<nlohmann::json> saved = read_json_file(designs / (job.key + ".json"));
     if (!saved) continue;
     SweepRecord r;
     try {

@@ -71,16 +71,6 @@ nlohmann::json manifest_job(const EmittedJob& job) {
           {"out", run_dir(job.key)}};
 }
 
-std::optional<nlohmann::json> read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return std::nullopt;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;
-  }
-}
-
 // The scene echo without what resolution concluded in words: an echoed scene resolves with other
 // notes (its radii are given, not assumed) but to the same values.
 nlohmann::json scene_values(nlohmann::json scene) {
@@ -93,7 +83,7 @@ nlohmann::json scene_values(nlohmann::json scene) {
 std::optional<SweepRecord> collect_job(const fs::path& dir, const nlohmann::json& job, const std::string& preset,
                                        std::string& why_missing) {
   const std::string key = job.at("key").get<std::string>(), out = job.at("out").get<std::string>();
-  const std::optional<nlohmann::json> report = read_json(dir / out / "report.json");
+  const std::optional<nlohmann::json> report = read_json_file(dir / out / "report.json");
   if (!report) {
     why_missing = fs::exists(dir / out / "report.json") ? out + "/report.json is unreadable" : out + "/report.json not found";
     return std::nullopt;
@@ -176,7 +166,7 @@ void emit_sweep_jobs(const JobsRequest& q, const std::vector<EmittedJob>& jobs) 
 }
 
 CollectedSweep collect_sweep_jobs(const fs::path& dir) {
-  const std::optional<nlohmann::json> manifest = read_json(dir / kManifest);
+  const std::optional<nlohmann::json> manifest = read_json_file(dir / kManifest);
   if (!manifest || !manifest->is_object() || !manifest->contains("jobs"))
     throw InputError("--collect", dir.string() + " is not a folder written by --emit-jobs (no readable " +
                                       std::string(kManifest) + ")");

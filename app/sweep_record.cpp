@@ -1,6 +1,7 @@
 #include "app/sweep_record.hpp"
 
 #include <cmath>
+#include <fstream>
 
 #include "app/pack_run.hpp"
 #include "core/scene_echo.hpp"
@@ -169,6 +170,16 @@ SweepRecord sweep_record_from_json(const nlohmann::json& j) {
   // Records saved while the echo still had drop.release_height (it never changed a packing) resume.
   if (r.scene.is_object() && r.scene.contains("drop")) r.scene["drop"].erase("release_height");
   return r;
+}
+
+std::optional<nlohmann::json> read_json_file(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  if (!in) return std::nullopt;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace packbed

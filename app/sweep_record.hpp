@@ -3,6 +3,7 @@
 // the moment it completes, so an interrupted sweep resumes where it stopped. The table is always built
 // from these records, freshly computed or reloaded, so both give the same figures.
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,5 +55,9 @@ SweepRecord sweep_record_from_report(const nlohmann::json& report, const std::st
 
 nlohmann::json to_json(const SweepRecord& record);
 SweepRecord sweep_record_from_json(const nlohmann::json& j);
+
+// A saved record, report or manifest; nullopt when the file is missing, torn or not JSON (a run
+// killed while writing): the caller treats it as not there.
+std::optional<nlohmann::json> read_json_file(const std::filesystem::path& p);
 
 }  // namespace packbed

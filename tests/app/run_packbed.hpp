@@ -25,6 +25,25 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// A 700-sphere monodisperse scene in a 25 mm cylinder, written to the scratch folder as NAME.toml:
+// small enough for end-to-end runs of about a second. `extra` is appended (more TOML tables).
+inline std::string tiny_scene_file(const std::string& name, const std::string& extra = "") {
+  const std::filesystem::path p = scratch_dir() / (name + ".toml");
+  std::ofstream(p) << "name = \"tiny\"\nseed = 5\n[container]\ndiameter = 0.025\nheight = 0.06\n"
+                      "[particles]\nbasis = \"number\"\nsizes = [ { diameter = 0.003, fraction = 1.0 } ]\n"
+                      "count = 700\n[analysis]\nwindow_height = 0.004\nwindow_count = 2\nmc_points = 20000\n"
+                   << extra;
+  return p.string();
+}
+
+inline std::vector<std::string> text_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string l;
+  while (std::getline(in, l)) out.push_back(l);
+  return out;
+}
+
 // One CSV row split into its fields, quotes removed ("" inside quotes is one quote).
 inline std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> fields;

@@ -24,13 +24,7 @@ namespace {
 
 // 25 mm cylinder, one volume-less insert, 700 spheres of 3 mm: a bed of about 20 mm, two 4 mm windows.
 std::string tiny_scene(const std::string& extra = "") {
-  const fs::path p = scratch_dir() / "compare_tiny.toml";
-  std::ofstream(p) << "name = \"tiny\"\nseed = 5\n[container]\ndiameter = 0.025\nheight = 0.06\n"
-                      "[inserts]\ncount = 1\n[particles]\nbasis = \"number\"\n"
-                      "sizes = [ { diameter = 0.003, fraction = 1.0 } ]\ncount = 700\n"
-                      "[analysis]\nwindow_height = 0.004\nwindow_count = 2\nmc_points = 20000\n"
-                   << extra;
-  return p.string();
+  return packbed::testing::tiny_scene_file("compare_tiny", "[inserts]\ncount = 1\n" + extra);
 }
 
 // compare.csv as one map column -> value per row, keyed by method.

@@ -27,21 +27,9 @@ using packbed::testing::split_csv_line;
 
 namespace {
 
-std::string tiny_scene() {
-  const fs::path p = scratch_dir() / "sweep_tiny.toml";
-  std::ofstream(p) << "name = \"tiny\"\nseed = 5\n[container]\ndiameter = 0.025\nheight = 0.06\n"
-                      "[particles]\nbasis = \"number\"\nsizes = [ { diameter = 0.003, fraction = 1.0 } ]\n"
-                      "count = 700\n[analysis]\nwindow_height = 0.004\nwindow_count = 2\nmc_points = 20000\n";
-  return p.string();
-}
+std::string tiny_scene() { return packbed::testing::tiny_scene_file("sweep_tiny"); }
 
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string l;
-  while (std::getline(in, l)) out.push_back(l);
-  return out;
-}
+std::vector<std::string> lines(const std::string& text) { return packbed::testing::text_lines(text); }
 
 // The CSV with the two timing columns (pack_s, analyse_s) blanked: wall time is not reproducible.
 std::vector<std::string> without_timing(const std::string& csv) {
