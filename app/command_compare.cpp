@@ -181,11 +181,7 @@ void add_compare_command(CLI::App& app) {
       fs::remove_all(deck, ec);
     }
     out.commit();
-    int code = 0;
-    for (const PackRun& run : runs) {  // an analysis that failed outranks a pour that fell short
-      const int c = report_run_errors(run);
-      if (c == kExitAnalysisFailed || (c != 0 && code == 0)) code = c;
-    }
+    const int code = report_run_errors(runs);
     if (code != 0) throw RunFailure("compare: a method's run fell short (see above); its packing is written", code);
   });
 }

@@ -37,12 +37,7 @@ int run_pack(const SceneOptions& options, const std::string& method, int threads
   } else if (!run.analysis_error.empty()) {
     std::cerr << "packbed: the packing is not kept: give --out DIR to keep it\n";
   }
-  int code = 0;
-  for (const PackRun& r : runs) {
-    const int c = report_run_errors(r);
-    if (code == 0) code = c;
-  }
-  return code;
+  return report_run_errors(runs);
 }
 
 }  // namespace packbed

@@ -294,4 +294,13 @@ int report_run_errors(const PackRun& run) {
   return 0;
 }
 
+int report_run_errors(const std::vector<PackRun>& runs) {
+  int code = 0;
+  for (const PackRun& run : runs) {
+    const int c = report_run_errors(run);
+    if (c == kExitAnalysisFailed || (c != 0 && code == 0)) code = c;
+  }
+  return code;
+}
+
 }  // namespace packbed

@@ -101,5 +101,8 @@ void write_run_files(OutputDir& out, const std::string& prefix, const PackRun& r
 
 // The exit code of a finished run: 0, kExitAnalysisFailed or kExitPourIncomplete; prints the errors.
 int report_run_errors(const PackRun& run);
+// The same over several runs (methods, seeds), each run's errors printed: a failed analysis
+// outranks a pour that fell short.
+int report_run_errors(const std::vector<PackRun>& runs);
 
 }  // namespace packbed
