@@ -27,6 +27,8 @@ namespace {
 struct ExportOptions {
   SceneOptions scene;
   std::string format, out;
+  // liggghts only
+  std::string insertion;
   // stl only
   std::string packing, method = packing_methods().front().name;
   int threads = 0;
@@ -85,6 +87,7 @@ void add_stl_options(CLI::App& cmd, ExportOptions& o) {
 }
 
 void check_stl_options(const CLI::App& cmd, const ExportOptions& o) {
+  if (cmd.count("--insertion")) throw InputError("--insertion", "only for `export liggghts`");
   const porosity::ContactTreatment& t = o.treatment;
   if (t.caps > 0 && t.shrink > 0) throw InputError("--caps", "cannot be combined with --shrink (choose one)");
   if (t.caps > 0 && t.bridges > 0) throw InputError("--caps", "cannot be combined with --bridges (choose one)");
@@ -155,7 +158,10 @@ void run_liggghts_export(const CLI::App& cmd, const ExportOptions& o) {
   const fs::path out(o.out);
   check_output_dir(o.out, "export");
   OutputDir dir(o.out, "export");
-  write_liggghts_deck(scene, draw_radii(scene), dir.directory(""));
+  const LiggghtsInsertion insertion = o.insertion.empty()        ? default_liggghts_insertion(scene)
+                                       : o.insertion == "per-size" ? LiggghtsInsertion::per_size
+                                                                   : LiggghtsInsertion::largest;
+  write_liggghts_deck(scene, draw_radii(scene), dir.directory(""), insertion);
   dir.commit();
   std::cout << "LIGGGHTS 3.8 deck written to " << (out / "in.packbed").string() << "\n"
             << "run: cd " << out.string() << " && mpirun -np 2 liggghts -in in.packbed\n"
@@ -175,6 +181,10 @@ void add_export_command(CLI::App& app) {
   add_scene_options(*cmd, options->scene);
   cmd->add_option("--out", options->out, "directory for the output (new, empty, or an earlier export)")->required();
   add_stl_options(*cmd, *options);
+  cmd->add_option("--insertion", options->insertion,
+                  "liggghts: per-size (each size class kept clear of the walls by its own radius, as packbed "
+                  "inserts; the default for a rain) or largest (every sphere by the largest radius; a cloud's only way)")
+      ->check(CLI::IsMember({"per-size", "largest"}));
   cmd->callback([options, cmd] {
     if (options->format == "stl") run_stl_export(*cmd, *options);
     else run_liggghts_export(*cmd, *options);

@@ -19,9 +19,6 @@
 namespace packbed {
 namespace {
 
-// LIGGGHTS wants prime seeds above 10000 (it aborts on any other).
-constexpr long kSeeds[] = {15485863, 32452843, 49979687, 67867967, 86028121, 104395301};
-
 // The smallest prime >= n (n > 2), by trial division: a handful of 8-digit numbers per deck.
 long next_prime(long n) {
   for (;; ++n) {
@@ -30,6 +27,18 @@ long next_prime(long n) {
     if (prime) return n;
   }
 }
+
+// The deck's random seeds, drawn in order: LIGGGHTS wants distinct primes above 10000 (it aborts on
+// any other). They follow from the scene's seed, so that seeds s, s+1, ... give different pours (an
+// ensemble) and one seed always gives the same deck; seeds that agree modulo 10000 give the same deck.
+class DeckSeeds {
+ public:
+  explicit DeckSeeds(std::uint64_t scene_seed) : last_(15485863 + 100003 * static_cast<long>(scene_seed % 10000)) {}
+  long next() { return last_ = next_prime(last_ + 1000); }
+
+ private:
+  long last_;
+};
 // Plate meshes meeting in one vertex on the axis made LIGGGHTS abort silently (docs/design.md,
 // "LIGGGHTS deck").
 constexpr double kPlateAxisGap = 0.5e-3;
@@ -92,9 +101,193 @@ void cylinder_surface(StlWriter& stl, double a, double height, int segments) {
 
 std::string num(double v) { return number_text(v, 10); }
 
+// LIGGGHTS regions named r1, r2, ... in the order they are written.
+class RegionWriter {
+ public:
+  explicit RegionWriter(std::ostringstream& deck) : deck_(deck) {}
+  std::string add(const std::string& body) {
+    const std::string name = "r" + std::to_string(++count_);
+    deck_ << "region " << name << " " << body << " units box\n";
+    return name;
+  }
+  // The intersection (or union) of named regions; one region is itself.
+  std::string combine(const std::string& how, const std::vector<std::string>& list) {
+    if (list.size() == 1) return list[0];
+    std::string body = how + " " + std::to_string(list.size());
+    for (const std::string& name : list) body += " " + name;
+    return add(body);
+  }
+
+ private:
+  std::ostringstream& deck_;
+  int count_ = 0;
+};
+
+// The insertion region for spheres of radius r: every cell of the slab (each annulus between tube
+// faces, split into sectors by the plates that reach the slab) with its faces moved in by r, so a
+// centre in the region puts the whole sphere in its cell, as the packer's own insertion demands.
+// Built from cylinders and planes because LIGGGHTS' all_in did not keep spheres clear of `side out`
+// cylinders or plane half-spaces. Cells narrower than 2 r are left out; "" when none is left.
+std::string insertion_region(RegionWriter& regions, const std::vector<Tube>& tubes, const std::vector<Plate>& plates,
+                             double R, const pour::InsertionSlab& slab, double r) {
+  const double z_lo = slab.z_min + r, z_hi = slab.z_max - r;
+  std::vector<double> faces;  // tube faces that reach into the slab, inside out
+  for (const Tube& tube : tubes)
+    if (tube.z_top > slab.z_min) {
+      faces.push_back(tube.r_inner);
+      faces.push_back(tube.r_outer);
+    }
+  const bool plates_reach = !plates.empty() && plates.front().z_top > slab.z_min;
+  const int m = plates_reach ? static_cast<int>(plates.size()) : 0;
+  const double off = plates_reach ? plates.front().half_thickness + r : 0.0;
+  auto across = [](double phi) { return Vec3(-std::sin(phi), std::cos(phi), 0); };
+  auto half_space = [&](const Vec3& p, const Vec3& normal) {
+    return regions.add("plane " + num(p.x()) + " " + num(p.y()) + " 0 " + num(normal.x()) + " " + num(normal.y()) + " 0");
+  };
+  std::vector<std::string> cells;
+  const int annuli = static_cast<int>(faces.size()) / 2 + 1;
+  for (int a = 0; a < annuli; ++a) {
+    const double inner = a == 0 ? 0.0 : faces[2 * a - 1] + r;
+    const double outer = (a == annuli - 1 ? R : faces[2 * a]) - r;
+    if (outer <= inner) continue;
+    std::vector<std::string> annulus{
+        regions.add("cylinder z 0 0 " + num(outer) + " " + num(z_lo) + " " + num(z_hi) + " side in")};
+    if (inner > 0) annulus.push_back(regions.add("cylinder z 0 0 " + num(inner) + " " + num(z_lo) + " " + num(z_hi) + " side out"));
+    if (m == 0) {
+      cells.push_back(regions.combine("intersect", annulus));
+    } else if (m == 1) {
+      for (double side : {1.0, -1.0}) {
+        auto cell = annulus;
+        const Vec3 ev = across(plates[0].angle);
+        cell.push_back(half_space(side * off * ev, side * ev));
+        cells.push_back(regions.combine("intersect", cell));
+      }
+    } else {
+      for (int k = 0; k < m; ++k) {
+        const Vec3 ev0 = across(plates[k].angle), ev1 = across(plates[(k + 1) % m].angle);
+        auto cell = annulus;
+        cell.push_back(half_space(off * ev0, ev0));
+        cell.push_back(half_space(-off * ev1, -ev1));
+        cells.push_back(regions.combine("intersect", cell));
+      }
+    }
+  }
+  return cells.empty() ? std::string() : regions.combine("union", cells);
+}
+
+// One insertion of the deck: spheres of the given diameters (mass fractions), `count` of them, kept
+// `clearance` clear of every wall at insertion.
+struct InsertionGroup {
+  std::vector<double> diameters, mass_fractions;
+  std::size_t count = 0;
+  double clearance = 0.0;
+};
+
+// per_size: one group per size class, each with its own radius as clearance (packbed's insertion);
+// largest: one group of the whole pool, kept clear by the largest radius.
+std::vector<InsertionGroup> insertion_groups(const Scene& scene, const std::vector<double>& radii,
+                                             LiggghtsInsertion insertion) {
+  const double r_max = *std::max_element(radii.begin(), radii.end());
+  InsertionGroup pool{{}, {}, radii.size(), r_max};
+  for (const SizeClass& c : scene.sizes.classes) {  // LIGGGHTS' discrete distribution takes mass fractions
+    pool.diameters.push_back(c.diameter);
+    pool.mass_fractions.push_back(scene.sizes.basis == SizeDistribution::Basis::mass
+                                      ? c.fraction
+                                      : c.fraction * c.diameter * c.diameter * c.diameter);
+  }
+  if (pool.diameters.empty()) {  // no classes given: the pool itself is monodisperse
+    pool.diameters.push_back(2 * r_max);
+    pool.mass_fractions.push_back(1.0);
+  }
+  if (insertion == LiggghtsInsertion::largest || pool.diameters.size() == 1) return {pool};
+  // Largest first: each class's region then holds every sphere already inserted in the same step,
+  // and LIGGGHTS finds those for its overlap check. Its test for spheres just outside a region
+  // (match_expandby_cut) misses spheres by the `side out` cylinders, so smallest first let a few
+  // spheres start overlapping (12 of 6,000 were lost on b_screen with 6 inserts).
+  std::vector<double> by_size = pool.diameters;
+  std::sort(by_size.rbegin(), by_size.rend());
+  std::vector<InsertionGroup> groups;
+  for (double d : by_size) {
+    const auto count = static_cast<std::size_t>(std::count_if(
+        radii.begin(), radii.end(), [d](double r) { return std::abs(2 * r - d) <= 1e-9 * d; }));
+    if (count > 0) groups.push_back({{d}, {1.0}, count, d / 2});
+  }
+  std::size_t grouped = 0;
+  for (const InsertionGroup& g : groups) grouped += g.count;
+  if (grouped != radii.size())
+    throw std::runtime_error("write_liggghts_deck: " + std::to_string(radii.size() - grouped) +
+                             " radii of the pool are in none of the scene's size classes");
+  return groups;
+}
+
+// Templates, distributions and `fix insert` lines of every group; returns the steps the insertion
+// takes (all of the rain, or one step for a cloud).
+long write_particles_and_insertion(std::ostringstream& deck, const Scene& scene, const std::vector<double>& radii,
+                                   const std::vector<Tube>& tubes, const std::vector<Plate>& plates, double R,
+                                   double dt, LiggghtsInsertion insertion) {
+  const DemParameters& prm = scene.dem;
+  const bool rain = prm.pouring == DemParameters::Pouring::rain;
+  if (!rain && insertion == LiggghtsInsertion::per_size)
+    throw InputError("--insertion", "per-size insertion needs a rain pour (dem.pouring = \"rain\"): a cloud's "
+                                    "insert/pack counts every sphere in its region");
+  const pour::InsertionSlab slab = pour::insertion_slab(scene, radii);
+  const std::vector<InsertionGroup> groups = insertion_groups(scene, radii, insertion);
+  DeckSeeds seeds(scene.seed);
+  const std::size_t n = radii.size();
+  const double v0 = prm.initial_velocity;
+  const long batch_steps = std::max(1L, std::lround(pour::rain_batch_time(prm, slab) / dt));
+  RegionWriter regions(deck);
+
+  deck << "\n# Particles: " << n << " spheres, inserted "
+       << (groups.size() > 1 ? "one size class at a time, each kept clear of the walls by its own radius"
+                             : "kept clear of the walls by the largest radius")
+       << ".\n";
+  int template_id = 0;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const InsertionGroup& group = groups[g];
+    const std::string tag = std::to_string(g + 1);
+    std::vector<std::string> templates;
+    for (double d : group.diameters) {
+      templates.push_back("pts" + std::to_string(++template_id));
+      deck << "fix " << templates.back() << " all particletemplate/sphere " << seeds.next()
+           << " atom_type 1 density constant " << num(scene.particle_material.density) << " radius constant "
+           << num(d / 2) << "\n";
+    }
+    double total = 0;
+    for (double w : group.mass_fractions) total += w;
+    deck << "fix pdd" << tag << " all particledistribution/discrete " << seeds.next() << " " << templates.size();
+    for (std::size_t k = 0; k < templates.size(); ++k) deck << " " << templates[k] << " " << num(group.mass_fractions[k] / total);
+    deck << "\n";
+    const std::string region = insertion_region(regions, tubes, plates, R, slab, group.clearance);
+    if (region.empty())
+      throw std::runtime_error("write_liggghts_deck: no insertion cell wider than a sphere of diameter " +
+                               num(2 * group.clearance));
+    if (rain) {
+      const double share = double(group.count) / double(n);
+      deck << "fix ins" << tag << " all insert/rate/region seed " << seeds.next() << " distributiontemplate pdd" << tag
+           << " nparticles " << group.count << " particlerate " << num(prm.insertion_rate * share) << " insert_every "
+           << batch_steps << " overlapcheck yes all_in no vel constant 0. 0. " << num(-v0) << " region " << region << "\n";
+    } else {
+      deck << "fix ins" << tag << " all insert/pack seed " << seeds.next() << " distributiontemplate pdd" << tag
+           << " vel constant 0. 0. " << num(-v0) << " insert_every once overlapcheck yes all_in no particles_in_region "
+           << group.count << " region " << region << "\n";
+    }
+  }
+  return rain ? static_cast<long>(std::ceil(n / prm.insertion_rate / dt)) + batch_steps : 1;
+}
+
 }  // namespace
 
+LiggghtsInsertion default_liggghts_insertion(const Scene& scene) {
+  return scene.dem.pouring == DemParameters::Pouring::rain ? LiggghtsInsertion::per_size : LiggghtsInsertion::largest;
+}
+
 void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, const std::string& dir) {
+  write_liggghts_deck(scene, radii, dir, default_liggghts_insertion(scene));
+}
+
+void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, const std::string& dir,
+                         LiggghtsInsertion insertion) {
   if (radii.empty()) throw std::runtime_error("write_liggghts_deck: empty pool of radii");
   std::filesystem::create_directories(dir);
   const DemParameters& prm = scene.dem;
@@ -114,7 +307,6 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
   const double dt = dem_time_step(prm, scene.particle_material, r_min);
   if (!(prm.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
   const double skin = prm.skin;
-  const bool rain = prm.pouring == DemParameters::Pouring::rain;
   const pour::InsertionSlab slab = pour::insertion_slab(scene, radii);
   const double box_top = std::max(walls.height, slab.z_max) + 4 * r_max;
   const double tile = std::max(10 * r_max, 0.01);
@@ -208,114 +400,12 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
   if (!plates.empty() && plates.front().r_inner < kPlateAxisGap)
     deck << "# plates start " << num(kPlateAxisGap) << " m off the axis (LIGGGHTS aborts on meshes meeting on the axis)\n";
 
-  // Particle templates: LIGGGHTS' discrete distribution takes mass fractions.
-  std::vector<double> diameters, mass_fractions;
-  for (const SizeClass& c : scene.sizes.classes) {
-    diameters.push_back(c.diameter);
-    const double w = scene.sizes.basis == SizeDistribution::Basis::mass ? c.fraction
-                                                                         : c.fraction * c.diameter * c.diameter * c.diameter;
-    mass_fractions.push_back(w);
-  }
-  if (diameters.empty()) {  // no classes given: the pool itself is monodisperse
-    diameters.push_back(2 * r_max);
-    mass_fractions.push_back(1.0);
-  }
-  double total = 0;
-  for (double w : mass_fractions) total += w;
-  deck << "\n# Particles: " << radii.size() << " spheres.\n";
-  for (std::size_t k = 0; k < diameters.size(); ++k)
-    deck << "fix pts" << k + 1 << " all particletemplate/sphere " << next_prime(kSeeds[k % 6] + 2 * k) << " atom_type 1 density constant "
-         << num(scene.particle_material.density) << " radius constant " << num(diameters[k] / 2) << "\n";
-  deck << "fix pdd1 all particledistribution/discrete " << kSeeds[1] << " " << diameters.size();
-  for (std::size_t k = 0; k < diameters.size(); ++k) deck << " pts" << k + 1 << " " << num(mass_fractions[k] / total);
-  deck << "\n\n";
-
-  // Insertion cells: the slab between walls, each cell shrunk by the largest radius (LIGGGHTS' all_in
-  // did not keep spheres clear of `side out` cylinders or plane half-spaces).
-  const double z_lo = slab.z_min + r_max, z_hi = slab.z_max - r_max;
-  std::vector<double> faces;  // tube faces that reach into the slab, inside out
-  for (const Tube& tube : tubes)
-    if (tube.z_top > slab.z_min) {
-      faces.push_back(tube.r_inner);
-      faces.push_back(tube.r_outer);
-    }
-  const bool plates_reach = !plates.empty() && plates.front().z_top > slab.z_min;
-  std::vector<std::string> cells;
-  int region_id = 0;
-  auto new_region = [&](const std::string& body) {
-    const std::string name = "r" + std::to_string(++region_id);
-    deck << "region " << name << " " << body << " units box\n";
-    return name;
-  };
-  const int annuli = static_cast<int>(faces.size()) / 2 + 1;
-  for (int a = 0; a < annuli; ++a) {
-    const double inner = a == 0 ? 0.0 : faces[2 * a - 1] + r_max;
-    const double outer = (a == annuli - 1 ? R : faces[2 * a]) - r_max;
-    if (outer <= inner) continue;
-    std::vector<std::string> parts;
-    parts.push_back(new_region("cylinder z 0 0 " + num(outer) + " " + num(z_lo) + " " + num(z_hi) + " side in"));
-    if (inner > 0)
-      parts.push_back(new_region("cylinder z 0 0 " + num(inner) + " " + num(z_lo) + " " + num(z_hi) + " side out"));
-    const int m = plates_reach ? static_cast<int>(plates.size()) : 0;
-    const double off = plates_reach ? plates.front().half_thickness + r_max : 0.0;
-    auto plane = [&](const Vec3& p, const Vec3& n) {
-      return new_region("plane " + num(p.x()) + " " + num(p.y()) + " 0 " + num(n.x()) + " " + num(n.y()) + " 0");
-    };
-    auto intersect = [&](std::vector<std::string> list) {
-      if (list.size() == 1) return list[0];
-      std::string body = "intersect " + std::to_string(list.size());
-      for (const auto& s : list) body += " " + s;
-      return new_region(body);
-    };
-    if (m == 0) {
-      cells.push_back(intersect(parts));
-    } else if (m == 1) {
-      const double phi = plates[0].angle;
-      const Vec3 ev(-std::sin(phi), std::cos(phi), 0);
-      for (double side : {1.0, -1.0}) {
-        auto list = parts;
-        list.push_back(plane(side * off * ev, side * ev));
-        cells.push_back(intersect(list));
-      }
-    } else {
-      for (int k = 0; k < m; ++k) {
-        const double p0 = plates[k].angle, p1 = plates[(k + 1) % m].angle;
-        const Vec3 ev0(-std::sin(p0), std::cos(p0), 0), ev1(-std::sin(p1), std::cos(p1), 0);
-        auto list = parts;
-        list.push_back(plane(off * ev0, ev0));
-        list.push_back(plane(-off * ev1, -ev1));
-        cells.push_back(intersect(list));
-      }
-    }
-  }
-  if (cells.empty()) throw std::runtime_error("write_liggghts_deck: no insertion cell wider than the largest sphere");
-  std::string ins_region = cells[0];
-  if (cells.size() > 1) {
-    std::string body = "union " + std::to_string(cells.size());
-    for (const auto& c : cells) body += " " + c;
-    ins_region = new_region(body);
-  }
-
   const std::size_t n = radii.size();
-  const double v0 = prm.initial_velocity;
-  const double slab_height = slab.z_max - slab.z_min;
-  const double batch_time = prm.gravity > 0 ? (std::sqrt(v0 * v0 + 2 * prm.gravity * slab_height) - v0) / prm.gravity
-                                            : slab_height / std::max(v0, 1e-3);
-  const long batch_steps = std::max(1L, std::lround(batch_time / dt));
-  long insert_steps = 1;
-  if (rain) {
-    deck << "fix ins all insert/rate/region seed " << kSeeds[2] << " distributiontemplate pdd1 nparticles " << n
-         << " particlerate " << num(prm.insertion_rate) << " insert_every " << batch_steps
-         << " overlapcheck yes all_in no vel constant 0. 0. " << num(-v0) << " region " << ins_region << "\n";
-    insert_steps = static_cast<long>(std::ceil(n / prm.insertion_rate / dt)) + batch_steps;
-  } else {
-    deck << "fix ins all insert/pack seed " << kSeeds[2] << " distributiontemplate pdd1 vel constant 0. 0. " << num(-v0)
-         << " insert_every once overlapcheck yes all_in no particles_in_region " << n << " region " << ins_region << "\n";
-  }
+  const long insert_steps = write_particles_and_insertion(deck, scene, radii, tubes, plates, R, dt, insertion);
   const long max_steps = static_cast<long>(std::ceil(prm.max_time / dt));
   const long chunk = std::max(1L, std::lround(prm.settle_hold_time / dt));
-  insert_steps = std::min(insert_steps, max_steps);
-  const long loops = std::max(1L, (max_steps - insert_steps + chunk - 1) / chunk);
+  const long pour_steps = std::min(insert_steps, max_steps);
+  const long loops = std::max(1L, (max_steps - pour_steps + chunk - 1) / chunk);
   deck << "\nfix integr all nve/sphere\ncompute rke all erotate/sphere\n"
        << "variable speed atom sqrt(vx*vx+vy*vy+vz*vz)\ncompute vmax all reduce max v_speed\n"
        << "thermo_style custom step atoms ke c_rke c_vmax\nthermo " << std::max(1L, chunk) << "\n"
@@ -324,7 +414,7 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
        << "# " << num(prm.settle_kinetic_energy) << " J and the largest speed below " << num(prm.settle_max_velocity)
        << " m/s at the end of two\n# consecutive chunks of " << num(chunk * dt) << " s, or at max_time = "
        << num(prm.max_time) << " s.\n"
-       << "run " << insert_steps << "\n"
+       << "run " << pour_steps << "\n"
        << "variable energy equal ke+c_rke\nvariable fastest equal c_vmax\nvariable calm equal 0\n"
        << "variable chunk loop " << loops << "\n"
        << "label settle\n"

@@ -4,8 +4,8 @@
 //   in.packbed          the deck: granular atoms, hertz/history pair and wall models, materials with
 //                       two atom types (1 particles, 2 walls) so wall friction/restitution differ,
 //                       primitive walls for the floor, outer wall and full-height volume-less tubes,
-//                       mesh/surface STL walls for plates, thick or short tubes, insertion cells shrunk
-//                       by the largest radius, pouring (insert/pack cloud or insert/rate/region rain),
+//                       mesh/surface STL walls for plates, thick or short tubes, insertion cells (see
+//                       LiggghtsInsertion), pouring (insert/pack cloud or insert/rate/region rain),
 //                       a settling loop on kinetic energy, and `packing.dump` (id type x y z radius).
 //   *.stl               one ASCII STL per meshed wall.
 // The same container (geometry's build_walls: outer face, tube faces, plate ends), slab, time step,
@@ -17,7 +17,19 @@
 
 namespace packbed {
 
-// Throws std::runtime_error if `dir` cannot be written. Returns nothing; the deck is `dir`/in.packbed.
+// How the deck keeps inserted spheres clear of the walls. per_size: one insertion per size class,
+// each into cells shrunk by that class's radius, as packbed's packers insert (small spheres may start
+// closer to a wall than large ones); needs a rain pour. largest: the whole pool into cells shrunk by
+// the largest radius (the decks before 2026-12-15), so no sphere starts nearer a wall than r_max.
+enum class LiggghtsInsertion { per_size, largest };
+// per_size for a rain, largest for a cloud (insert/pack counts every sphere in its region).
+LiggghtsInsertion default_liggghts_insertion(const Scene& scene);
+
+// Throws std::runtime_error if `dir` cannot be written, InputError on --insertion for per_size with a
+// cloud. Returns nothing; the deck is `dir`/in.packbed. Its random seeds follow from scene.seed.
+void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, const std::string& dir,
+                         LiggghtsInsertion insertion);
+// With default_liggghts_insertion(scene).
 void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, const std::string& dir);
 
 }  // namespace packbed

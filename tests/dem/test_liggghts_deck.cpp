@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/input_error.hpp"
 #include "core/presets.hpp"
 #include "core/scene_resolve.hpp"
 #include "core/size_distribution.hpp"
@@ -134,8 +135,10 @@ TEST_CASE("LIGGGHTS deck: every random seed is a distinct prime above 10000", "[
   Scene scene = deck_scene(0.0, DemParameters::Pouring::rain);
   scene.sizes.classes = {{2e-3, 0.1}, {2.2e-3, 0.2}, {2.4e-3, 0.4}, {2.6e-3, 0.2}, {2.8e-3, 0.05}, {3e-3, 0.03},
                          {3.2e-3, 0.02}};
+  std::vector<double> radii;
+  for (const SizeClass& c : scene.sizes.classes) radii.insert(radii.end(), 30, c.diameter / 2);
   const std::string dir = fresh_dir("seeds");
-  write_liggghts_deck(scene, std::vector<double>(200, 1e-3), dir);
+  write_liggghts_deck(scene, radii, dir);
   std::istringstream deck(slurp(dir + "/in.packbed"));
   std::vector<long> seeds;
   for (std::string line; std::getline(deck, line);) {
@@ -145,7 +148,7 @@ TEST_CASE("LIGGGHTS deck: every random seed is a distinct prime above 10000", "[
       if (w[k] == "particletemplate/sphere" || w[k] == "particledistribution/discrete" || w[k] == "seed")
         seeds.push_back(std::stol(w[k + 1]));
   }
-  REQUIRE(seeds.size() == 7 + 2);  // templates, the distribution, the insertion
+  REQUIRE(seeds.size() == 3 * 7);  // per size class: a template, a distribution and an insertion
   for (long n : seeds) {
     INFO(n);
     CHECK(n > 10000);
@@ -155,6 +158,95 @@ TEST_CASE("LIGGGHTS deck: every random seed is a distinct prime above 10000", "[
   }
   std::sort(seeds.begin(), seeds.end());
   CHECK(std::adjacent_find(seeds.begin(), seeds.end()) == seeds.end());
+}
+
+namespace {
+
+// Every line of the deck that starts with `fix NAME all insert/...`, as words.
+std::vector<std::vector<std::string>> insert_fixes(const std::string& deck) {
+  std::vector<std::vector<std::string>> fixes;
+  std::istringstream lines(deck);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::vector<std::string> w{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+    if (w.size() > 3 && w[0] == "fix" && w[3].rfind("insert/", 0) == 0) fixes.push_back(w);
+  }
+  return fixes;
+}
+
+std::string word_after(const std::vector<std::string>& w, const std::string& key) {
+  const auto at = std::find(w.begin(), w.end(), key);
+  REQUIRE(at != w.end());
+  REQUIRE(at + 1 != w.end());
+  return *(at + 1);
+}
+
+// The radius of the first `side in` cylinder region written after `from` in the deck: the outer
+// face of the first cell of an insertion region.
+double first_outer_cylinder(const std::string& deck, std::size_t from) {
+  const std::size_t at = deck.find("side in", from);
+  REQUIRE(at != std::string::npos);
+  const std::size_t line = deck.rfind("region ", at);
+  std::istringstream words(deck.substr(line, at - line));
+  std::vector<std::string> w{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+  REQUIRE(w.size() >= 9);
+  REQUIRE(w[2] == "cylinder");
+  return std::stod(w[6]);
+}
+
+}  // namespace
+
+TEST_CASE("LIGGGHTS deck: per-size insertion keeps each class clear by its own radius, largest first", "[unit]") {
+  // As packbed inserts: a small sphere may start nearer a wall than a large one. Largest first so
+  // that LIGGGHTS' overlap check sees every sphere inserted before in the same step.
+  Scene scene = deck_scene(0.0, DemParameters::Pouring::rain);
+  scene.sizes.classes = {{2e-3, 0.5}, {3e-3, 0.5}};
+  std::vector<double> radii(300, 1e-3);
+  std::fill(radii.begin(), radii.begin() + 100, 1.5e-3);  // 100 large, 200 small
+  const WallSet walls = build_walls(scene);
+  const std::string dir = fresh_dir("per_size");
+  write_liggghts_deck(scene, radii, dir);
+  const std::string deck = slurp(dir + "/in.packbed");
+  const auto fixes = insert_fixes(deck);
+  REQUIRE(fixes.size() == 2);
+  CHECK(fixes[0][1] == "ins1");
+  CHECK(word_after(fixes[0], "nparticles") == "100");
+  CHECK(word_after(fixes[1], "nparticles") == "200");
+  CHECK(std::stod(word_after(fixes[0], "particlerate")) + std::stod(word_after(fixes[1], "particlerate")) ==
+        Approx(scene.dem.insertion_rate).epsilon(1e-9));
+  // Each insertion's region: the first cell (inside the tube) ends that radius short of the tube.
+  const double tube = std::get<Tube>(walls.walls[2]).r_outer;
+  CHECK(first_outer_cylinder(deck, deck.find("fix pdd1")) == Approx(tube - 1.5e-3).epsilon(1e-9));
+  CHECK(first_outer_cylinder(deck, deck.find("fix pdd2")) == Approx(tube - 1e-3).epsilon(1e-9));
+
+  const std::string old_dir = fresh_dir("largest");
+  write_liggghts_deck(scene, radii, old_dir, LiggghtsInsertion::largest);
+  const std::string old_deck = slurp(old_dir + "/in.packbed");
+  const auto old_fixes = insert_fixes(old_deck);
+  REQUIRE(old_fixes.size() == 1);
+  CHECK(word_after(old_fixes[0], "nparticles") == "300");
+  CHECK(first_outer_cylinder(old_deck, old_deck.find("fix pdd1")) == Approx(tube - 1.5e-3).epsilon(1e-9));
+
+  // A cloud's insert/pack counts every sphere in its region: per-size is refused, largest is its default.
+  scene.dem.pouring = DemParameters::Pouring::cloud;
+  CHECK(default_liggghts_insertion(scene) == LiggghtsInsertion::largest);
+  CHECK_THROWS_AS(write_liggghts_deck(scene, radii, fresh_dir("cloud"), LiggghtsInsertion::per_size), InputError);
+}
+
+TEST_CASE("LIGGGHTS deck: the scene's seed chooses the deck's seeds", "[unit]") {
+  // Seeds s, s+1, ... must be different pours (an ensemble); one seed, one deck.
+  Scene scene = deck_scene(0.0, DemParameters::Pouring::rain);
+  auto deck_for = [&](std::uint64_t seed, const std::string& name) {
+    scene.seed = seed;
+    const std::string dir = fresh_dir(name);
+    write_liggghts_deck(scene, std::vector<double>(200, 1e-3), dir);
+    std::string deck = slurp(dir + "/in.packbed");
+    return deck.substr(deck.find('\n'));  // the first line names the seed
+  };
+  const std::string one = deck_for(1, "seed1"), again = deck_for(1, "seed1_again"), two = deck_for(2, "seed2");
+  CHECK(one == again);
+  CHECK(one != two);
+  CHECK(word_after(insert_fixes(one)[0], "seed") != word_after(insert_fixes(two)[0], "seed"));
 }
 
 TEST_CASE("LIGGGHTS deck: thick walls become closed meshes", "[unit]") {
@@ -182,6 +274,17 @@ TEST_CASE("LIGGGHTS runs the exported deck of a tiny scene", "[slow]") {
   const std::string dump = slurp(dir + "/packing.dump");
   CHECK(dump.find("ITEM: NUMBER OF ATOMS\n200\n") != std::string::npos);
   CHECK(slurp(dir + "/log.txt").find("ERROR") == std::string::npos);
+
+  // A rain of two sizes inserted per size, all in the first batch: LIGGGHTS accepts the deck and
+  // every sphere stays in the box.
+  Scene rain = deck_scene(0.0, DemParameters::Pouring::rain);
+  rain.sizes.classes = {{2e-3, 0.5}, {3e-3, 0.5}};
+  std::vector<double> radii(300, 1e-3);
+  std::fill(radii.begin(), radii.begin() + 100, 1.5e-3);
+  const std::string rain_dir = fresh_dir("run_rain");
+  write_liggghts_deck(rain, radii, rain_dir);
+  REQUIRE(std::system(("cd " + rain_dir + " && liggghts -in in.packbed > log.txt 2>&1").c_str()) == 0);
+  CHECK(slurp(rain_dir + "/packing.dump").find("ITEM: NUMBER OF ATOMS\n300\n") != std::string::npos);
 }
 
 TEST_CASE("LIGGGHTS deck models the container packbed packs, for every preset", "[unit]") {
