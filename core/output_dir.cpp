@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
+#include "core/stop_request.hpp"
 
 namespace packbed {
 
@@ -63,6 +64,10 @@ void remove_tree(const char* path, int depth) {
 }
 
 extern "C" void on_terminating_signal(int sig) {
+  if (stop_deferred()) {  // a loop that saves its state ends the run itself
+    request_stop();
+    return;
+  }
   for (int k = 0; k < kSlots; ++k)
     if (stage_ready[k]) remove_tree(stage_paths[k], 0);
   ::signal(sig, SIG_DFL);

@@ -62,7 +62,8 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 // gone: what a killed run left behind.
 void remove_stale_stages(const std::filesystem::path& dir);
 
-// SIGINT and SIGTERM remove every stage under way, then end the process as the signal would; a write
+// SIGINT and SIGTERM remove every stage under way, then end the process as the signal would (unless a
+// StopDeferral lives: core/stop_request.hpp); a write
 // beyond the file size limit fails with an error instead of killing the process. Called once by main.
 void install_stage_cleanup();
 

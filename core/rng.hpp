@@ -23,6 +23,9 @@ class Rng {
     y = r * std::sin(phi);
   }
   std::uint64_t next() { return engine_(); }
+  // The engine itself, for checkpoints (its stream operators save and restore the exact state).
+  std::mt19937_64& engine() { return engine_; }
+  const std::mt19937_64& engine() const { return engine_; }
 
  private:
   std::mt19937_64 engine_;

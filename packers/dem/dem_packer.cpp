@@ -3,11 +3,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "core/input_error.hpp"
 #include "core/number_text.hpp"
+#include "core/binary_state.hpp"
 #include "core/rng.hpp"
+#include "core/stop_request.hpp"
 #include "core/scene_resolve.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/dem/contact_material.hpp"
@@ -23,6 +28,10 @@ using dem::Stepper;
 constexpr int kAttempts = 1000;
 
 std::string fmt(double v) { return number_text(v, 4); }
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 void check_inputs(const Scene& scene, const std::vector<double>& radii, int threads) {
   const DemParameters& d = scene.dem;
@@ -69,28 +78,145 @@ dem::StepperSettings stepper_settings(const Scene& scene, double dt, double top_
   return settings;
 }
 
-// The stepping loop of the DEM packer: steps up to max_steps; before each step `before_step(s)` may
-// insert spheres and returns whether insertion is complete; once it is, the bed counts as settled when
-// the kinetic energy per sphere and the largest speed stay below the scene's thresholds for
-// dem.settle_hold_time. Progress is reported against `progress_total` [s] of physical time.
-template <class BeforeStep>
+// The pour besides the stepper: what a checkpoint saves with it.
+struct PourState {
+  std::int64_t step = 0;       // loop steps done
+  std::size_t next = 0;        // next radius of the pool to insert
+  std::int64_t batches = 0;    // rain batches started
+  bool insertion_done = false;
+  double hold_start = -1.0;    // [s] since when the bed has been calm; -1 = it is not
+  pour::InsertionSlab slab;
+  std::vector<std::string> warnings;  // the notes made before the loop
+  double earlier_wall_s = 0.0;  // wall-clock time of the segments before a resume
+  int resumes = 0;
+};
+
+constexpr const char* kCheckpointTag = "packbed dem checkpoint v1";
+
+// Identifies the pool and the physics a checkpoint belongs to: FNV-1a over the radii, seed and time step.
+std::uint64_t pool_fingerprint(const Scene& scene, const std::vector<double>& radii, double dt) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&h](const void* data, std::size_t size) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) h = (h ^ b[k]) * 1099511628211ULL;
+  };
+  mix(radii.data(), radii.size() * sizeof(double));
+  mix(&scene.seed, sizeof scene.seed);
+  mix(&dt, sizeof dt);
+  return h;
+}
+
+// Written to a temporary file and renamed over the checkpoint: a stop during the write leaves the
+// previous checkpoint whole.
+void write_checkpoint(const std::string& path, std::uint64_t fingerprint, const Stepper<HertzHistory>& stepper,
+                      const PourState& pour, const Rng& rng, double wall_s) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
+    StateWriter out(file);
+    out.text(kCheckpointTag);
+    out.value(fingerprint);
+    stepper.write_state(out);
+    out.value(pour.step);
+    out.value(static_cast<std::uint64_t>(pour.next));
+    out.value(pour.batches);
+    out.value(pour.insertion_done);
+    out.value(pour.hold_start);
+    out.value(pour.slab.z_min);
+    out.value(pour.slab.z_max);
+    out.value(static_cast<std::uint64_t>(pour.warnings.size()));
+    for (const std::string& w : pour.warnings) out.text(w);
+    out.value(wall_s);
+    out.value(pour.resumes);
+    std::ostringstream engine;
+    engine << rng.engine();
+    out.text(engine.str());
+    file.flush();
+    if (!out.ok() || !file) throw std::runtime_error("cannot write the checkpoint " + tmp);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot write the checkpoint " + path + ": " + ec.message());
+}
+
+void read_checkpoint(const std::string& path, std::uint64_t fingerprint, Stepper<HertzHistory>& stepper,
+                     PourState& pour, Rng& rng) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw StateFileError("cannot read the checkpoint " + path);
+  StateReader in(file);
+  in.expect(kCheckpointTag);
+  if (in.value<std::uint64_t>() != fingerprint)
+    throw StateFileError("the checkpoint " + path + " is of another pool, seed or time step");
+  stepper.read_state(in);
+  pour.step = in.value<std::int64_t>();
+  pour.next = static_cast<std::size_t>(in.value<std::uint64_t>());
+  pour.batches = in.value<std::int64_t>();
+  pour.insertion_done = in.value<bool>();
+  pour.hold_start = in.value<double>();
+  pour.slab.z_min = in.value<double>();
+  pour.slab.z_max = in.value<double>();
+  pour.warnings.resize(static_cast<std::size_t>(in.value<std::uint64_t>()));
+  for (std::string& w : pour.warnings) w = in.text();
+  pour.earlier_wall_s = in.value<double>();
+  pour.resumes = in.value<int>() + 1;
+  std::istringstream engine(in.text());
+  engine >> rng.engine();
+  if (!engine || pour.next != static_cast<std::size_t>(stepper.size()))
+    throw StateFileError("the checkpoint " + path + " is corrupt");
+}
+
+// When the loop saves: every `every_s` of wall time (looked at every 1000 steps) and on a stop request.
+class CheckpointClock {
+ public:
+  explicit CheckpointClock(const DemCheckpoints& c) : c_(c), last_(std::chrono::steady_clock::now()) {}
+  bool due(std::int64_t step) {
+    if (c_.path.empty() || c_.every_s <= 0 || step % 1000 != 0) return false;
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < c_.every_s) return false;
+    last_ = now;
+    return true;
+  }
+
+ private:
+  const DemCheckpoints& c_;
+  std::chrono::steady_clock::time_point last_;
+};
+
+// The stepping loop of the DEM packer, from pour.step up to max_steps: before each step
+// `before_step(s)` may insert spheres and returns whether insertion is complete; once it is, the bed
+// counts as settled when the kinetic energy per sphere and the largest speed stay below the scene's
+// thresholds for dem.settle_hold_time. `save(stopping)` writes a checkpoint when one is due (between
+// steps, so a resumed loop repeats nothing); after a stop request it saves and throws DemInterrupted.
+// Progress is reported against `progress_total` [s] of physical time.
+template <class BeforeStep, class Save>
 bool step_until_settled(Stepper<HertzHistory>& stepper, const DemParameters& prm, std::int64_t max_steps,
-                        double progress_total, const Progress& progress, BeforeStep before_step) {
+                        double progress_total, const Progress& progress, PourState& pour,
+                        CheckpointClock& clock, bool checkpointing, BeforeStep before_step, Save save) {
   const double dt = stepper.settings().dt;
   const std::int64_t check_steps = std::max<std::int64_t>(1, std::llround(prm.settle_hold_time / dt / 20));
   const std::int64_t progress_steps = 1000;
-  double hold_start = -1.0;
-  for (std::int64_t s = 0; s < max_steps; ++s) {
-    const bool insertion_done = before_step(s);
+  for (; pour.step < max_steps; ++pour.step) {
+    const std::int64_t s = pour.step;
+    if (checkpointing && stop_requested()) {
+      save();
+      throw DemInterrupted("stopped at t = " + number_text(stepper.time(), 4) + " s of " + number_text(prm.max_time, 4) +
+                               " s; a checkpoint was written",
+                           stepper.time());
+    }
+    if (clock.due(s)) save();
+    pour.insertion_done = before_step(s);
     stepper.step();
-    if (insertion_done && (s + 1) % check_steps == 0) {
+    if (pour.insertion_done && (s + 1) % check_steps == 0) {
       const double ke = stepper.kinetic_energy() / std::max(1, stepper.size());
       const double vmax = stepper.max_speed();
       if (ke < prm.settle_kinetic_energy && vmax < prm.settle_max_velocity) {
-        if (hold_start < 0) hold_start = stepper.time();
-        if (stepper.time() - hold_start >= prm.settle_hold_time - 0.5 * dt) return true;
+        if (pour.hold_start < 0) pour.hold_start = stepper.time();
+        if (stepper.time() - pour.hold_start >= prm.settle_hold_time - 0.5 * dt) {
+          ++pour.step;
+          return true;
+        }
       } else {
-        hold_start = -1.0;
+        pour.hold_start = -1.0;
       }
     }
     if (progress && (s + 1) % progress_steps == 0)
@@ -101,7 +227,7 @@ bool step_until_settled(Stepper<HertzHistory>& stepper, const DemParameters& prm
 
 // Guard warnings, final packing and the statistics every DEM run reports.
 void finish(Stepper<HertzHistory>& stepper, std::chrono::steady_clock::time_point wall_clock_start,
-            DemResult& result) {
+            double earlier_wall_s, DemResult& result) {
   DemStats& st = result.stats;
   const dem::StepperSettings& settings = stepper.settings();
   if (stepper.capped_contacts() > 0)
@@ -128,13 +254,44 @@ void finish(Stepper<HertzHistory>& stepper, std::chrono::steady_clock::time_poin
   st.final_max_overlap_rel = stepper.current_max_overlap_rel();
   st.final_kinetic_energy = stepper.kinetic_energy();
   st.threads_used = stepper.largest_team();
-  st.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_clock_start).count();
+  st.pack_s = earlier_wall_s + seconds_since(wall_clock_start);
   st.per_particle_step_s = stepper.particle_steps() > 0 ? st.pack_s / stepper.particle_steps() : 0.0;
+}
+
+// Before the loop: a cloud inserted at once (its automatic slab grown until the pool fits), and the
+// notes on the slab.
+template <class Insert>
+void start_pour(const std::vector<double>& radii, double r_max, bool rain, bool auto_slab,
+                const WallSet& walls, Insert insert, PourState& pour, DemStats& st) {
+  pour::InsertionSlab& slab = pour.slab;
+  if (!rain) {
+    insert(radii.size());
+    // An automatic cloud slab grows upwards until the pool fits (walls take room the estimate ignores).
+    const double growth = std::max(4 * r_max, 0.25 * (slab.z_max - slab.z_min));
+    pour::InsertionSlab full = slab;
+    for (int grow = 0; auto_slab && grow < 40 && pour.next < radii.size(); ++grow) {
+      slab = {full.z_max, full.z_max + growth};
+      full.z_max = slab.z_max;
+      insert(radii.size() - pour.next);
+    }
+    slab = full;
+    if (pour.next < radii.size())
+      st.warnings.push_back("cloud insertion placed " + std::to_string(pour.next) + " of " + std::to_string(radii.size()) +
+                            " spheres in the slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
+                            " m (too small for the pool); the rest were not inserted");
+  }
+  if (auto_slab)
+    st.warnings.push_back("assumed: insertion slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
+                          " m (cloud at packing fraction <= " + fmt(pour::kCloudPackingFraction) + ")");
+  if (slab.z_max > walls.height)
+    st.warnings.push_back("insertion slab reaches z = " + fmt(slab.z_max) + " m, above the container height " +
+                          fmt(walls.height) + " m (the outer wall is continued upwards)");
 }
 
 }  // namespace
 
-DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress) {
+DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress,
+                   const DemCheckpoints& checkpoints) {
   const auto wall_clock_start = std::chrono::steady_clock::now();
   check_inputs(scene, radii, threads);
   const DemParameters& prm = scene.dem;
@@ -151,73 +308,72 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   // Insertion slab.
   const bool rain = prm.pouring == DemParameters::Pouring::rain;
   const bool auto_slab = prm.insertion_z_max == 0;  // a cloud sized here (a rain slab comes resolved)
-  pour::InsertionSlab slab = pour::insertion_slab(scene, radii);
+  PourState pour;
+  pour.slab = pour::insertion_slab(scene, radii);
 
   // Stepper.
-  const dem::StepperSettings settings = stepper_settings(scene, st.dt_s, slab.z_max, threads);
+  const dem::StepperSettings settings = stepper_settings(scene, st.dt_s, pour.slab.z_max, threads);
   const auto pp = dem::hertz_history_params(scene.particle_material, scene.particle_material, scene.particle_particle);
   const auto pw = dem::hertz_history_params(scene.particle_material, scene.wall_material, scene.particle_wall);
   Stepper<HertzHistory> stepper(walls, pp, pw, settings, static_cast<int>(radii.size()));
   const double density = scene.particle_material.density;
   Rng rng(scene.seed ^ 0x9e3779b97f4a7c15ULL);
 
-  std::size_t next = 0;  // next radius of the pool to insert
   auto insert = [&](std::size_t count) {
     const auto& p = stepper.particles();
-    const auto placed = pour::place_spheres(walls, p.position, p.radius, p.count, radii, next, count, slab, rng, kAttempts);
-    for (const Vec3& c : placed) stepper.add(c, Vec3(0, 0, -prm.initial_velocity), radii[next++], density);
+    const auto placed =
+        pour::place_spheres(walls, p.position, p.radius, p.count, radii, pour.next, count, pour.slab, rng, kAttempts);
+    for (const Vec3& c : placed) stepper.add(c, Vec3(0, 0, -prm.initial_velocity), radii[pour.next++], density);
   };
 
   // Rain: a batch every time a sphere released at the top of the slab has fallen through it.
-  const double batch_time = pour::rain_batch_time(prm, slab);
+  const double batch_time = pour::rain_batch_time(prm, pour.slab);
   const std::int64_t batch_steps = std::max<std::int64_t>(1, std::llround(batch_time / st.dt_s));
-  std::int64_t batches = 0;
-  if (!rain) {
-    insert(radii.size());
-    // An automatic cloud slab grows upwards until the pool fits (walls take room the estimate ignores).
-    const double growth = std::max(4 * r_max, 0.25 * (slab.z_max - slab.z_min));
-    pour::InsertionSlab full = slab;
-    for (int grow = 0; auto_slab && grow < 40 && next < radii.size(); ++grow) {
-      slab = {full.z_max, full.z_max + growth};
-      full.z_max = slab.z_max;
-      insert(radii.size() - next);
-    }
-    slab = full;
-    if (next < radii.size())
-      st.warnings.push_back("cloud insertion placed " + std::to_string(next) + " of " + std::to_string(radii.size()) +
-                            " spheres in the slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
-                            " m (too small for the pool); the rest were not inserted");
+  const std::uint64_t fingerprint = pool_fingerprint(scene, radii, st.dt_s);
+  if (checkpoints.resume) {
+    read_checkpoint(checkpoints.path, fingerprint, stepper, pour, rng);
+    st.warnings = pour.warnings;
+  } else {
+    start_pour(radii, r_max, rain, auto_slab, walls, insert, pour, st);
+    pour.insertion_done = !rain;
+    pour.warnings = st.warnings;
   }
-  if (auto_slab)
-    st.warnings.push_back("assumed: insertion slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) +
-                          " m (cloud at packing fraction <= " + fmt(pour::kCloudPackingFraction) + ")");
-  st.insertion_z_min = slab.z_min;
-  st.insertion_z_max = slab.z_max;
-  if (slab.z_max > walls.height)
-    st.warnings.push_back("insertion slab reaches z = " + fmt(slab.z_max) + " m, above the container height " +
-                          fmt(walls.height) + " m (the outer wall is continued upwards)");
-  bool insertion_done = !rain;
+  st.insertion_z_min = pour.slab.z_min;
+  st.insertion_z_max = pour.slab.z_max;
 
+  const bool checkpointing = !checkpoints.path.empty();
+  std::optional<StopDeferral> deferral;  // SIGINT/SIGTERM then end the loop with a checkpoint
+  if (checkpointing) deferral.emplace();
+  CheckpointClock clock(checkpoints);
+  auto save = [&] {
+    const double wall_s = pour.earlier_wall_s + seconds_since(wall_clock_start);
+    write_checkpoint(checkpoints.path, fingerprint, stepper, pour, rng, wall_s);
+    ++st.checkpoints_written;
+  };
   const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / st.dt_s));
-  st.settled = step_until_settled(stepper, prm, max_steps, prm.max_time, progress, [&](std::int64_t s) {
-    if (!insertion_done && s % batch_steps == 0) {
-      const std::size_t want = pour::rain_count_due(prm, batches, batch_steps, st.dt_s, radii.size());
-      if (want > next) insert(want - next);
-      ++batches;
-      insertion_done = next == radii.size();
-    }
-    return insertion_done;
-  });
+  st.settled = step_until_settled(stepper, prm, max_steps, prm.max_time, progress, pour, clock, checkpointing,
+                                  [&](std::int64_t s) {
+                                    if (!pour.insertion_done && s % batch_steps == 0) {
+                                      const std::size_t want = pour::rain_count_due(prm, pour.batches, batch_steps,
+                                                                                    st.dt_s, radii.size());
+                                      if (want > pour.next) insert(want - pour.next);
+                                      ++pour.batches;
+                                      return pour.next == radii.size();
+                                    }
+                                    return pour.insertion_done;
+                                  },
+                                  save);
 
-  if (next < radii.size() && rain)
-    st.warnings.push_back("rain insertion placed " + std::to_string(next) + " of " + std::to_string(radii.size()) +
+  if (pour.next < radii.size() && rain)
+    st.warnings.push_back("rain insertion placed " + std::to_string(pour.next) + " of " + std::to_string(radii.size()) +
                           " spheres before the time limit (rate " + fmt(prm.insertion_rate) + " /s, slab z = " +
-                          fmt(slab.z_min) + " .. " + fmt(slab.z_max) + " m)");
+                          fmt(pour.slab.z_min) + " .. " + fmt(pour.slab.z_max) + " m)");
   if (!st.settled)
     st.warnings.push_back("not settled within dem.max_time = " + fmt(prm.max_time) + " s (kinetic energy per sphere " +
                           fmt(stepper.kinetic_energy() / std::max(1, stepper.size())) + " J, max speed " +
                           fmt(stepper.max_speed()) + " m/s)");
-  finish(stepper, wall_clock_start, result);
+  st.resumes = pour.resumes;
+  finish(stepper, wall_clock_start, pour.earlier_wall_s, result);
   if (progress) progress(std::llround(prm.max_time * 1e6), std::llround(prm.max_time * 1e6));
   return result;
 }

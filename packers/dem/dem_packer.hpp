@@ -3,6 +3,7 @@
 // cloud dropped at once) with the contact law of LIGGGHTS 3.8 `model hertz tangential history`, and
 // runs until the bed has settled or the time limit is reached. The scene must be resolved.
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ struct DemStats {
   // The most threads the stepper ran on: the requested count, fewer on fewer processors or below
   // 600 spheres per thread (packers/dem/stepper.hpp). Results do not depend on it.
   int threads_used = 0;
+  int checkpoints_written = 0;  // this segment's (DemCheckpoints)
+  int resumes = 0;              // times the run was resumed from a checkpoint
 };
 
 struct DemResult {
@@ -33,9 +36,26 @@ struct DemResult {
   DemStats stats;
 };
 
+// Checkpoints of a long pour: the stepper and the pour's own state (insertion, settling clock,
+// random stream, notes) written to `path` every `every_s` seconds of wall time and when a stop is
+// requested (SIGINT/SIGTERM under a StopDeferral, core/stop_request.hpp); the run then throws
+// DemInterrupted. A run resumed from the file ends with the same packing, bit for bit, as the run
+// that was never stopped (same seed; any thread count).
+struct DemCheckpoints {
+  std::string path;     // "" = none
+  double every_s = 300;  // wall-clock seconds between checkpoints; 0 = only on a stop request
+  bool resume = false;  // start from the checkpoint at `path`
+};
+
+struct DemInterrupted : std::runtime_error {
+  DemInterrupted(const std::string& message, double physical_time) : std::runtime_error(message), physical_time_s(physical_time) {}
+  double physical_time_s;  // where the checkpoint stands
+};
+
 // threads: OpenMP threads (>= 1); the result is deterministic for a given seed and thread count.
-// Throws std::runtime_error if the state becomes non-finite (names the particle and step).
+// Throws std::runtime_error if the state becomes non-finite (names the particle and step), and
+// StateFileError if a checkpoint to resume from is unreadable or of another scene or pool.
 DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int threads,
-                   const Progress& progress = {});
+                   const Progress& progress = {}, const DemCheckpoints& checkpoints = {});
 
 }  // namespace packbed

@@ -16,6 +16,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/binary_state.hpp"
 #include "core/vec.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/dem/contact/contact_model.hpp"
@@ -99,6 +100,12 @@ class Stepper {
   // Recomputes forces for the current state without moving anything or advancing the tangential
   // springs (tests inspect forces).
   void compute_forces();
+
+  // Everything a step reads (spheres, forces, lists, contact history, rebuild reference) and every
+  // counter: a stepper built with the same walls, laws, settings and capacity that reads it back
+  // continues bit for bit, on any thread count (packers/dem/stepper_state.cpp).
+  void write_state(StateWriter& out) const;
+  void read_state(StateReader& in);
 
  private:
   void rebuild();
