@@ -7,22 +7,30 @@
 #include "core/input_error.hpp"
 #include "core/output_dir.hpp"
 
-int main(int argc, char** argv) {
-  using namespace packbed;
+namespace packbed {
+namespace {
+
+// The whole command line (without the program name); `packbed resume` runs a saved one through it.
+int run_command_line(const std::vector<std::string>& args) {
   CLI::App app{"packbed: pack spheres into cylinders with concentric inserts and radial plates, "
                "measure porosity"};
   app.set_version_flag("--version", std::string("packbed ") + PACKBED_VERSION);
-  SceneOptions scene;
-  std::string method = packing_methods().front().name, out;
-  int threads = 0, repeat = 1;
-  add_scene_options(app, scene);
-  app.add_option("--method", method, "packer: " + packing_methods_help())
+  PackCommand pack;
+  pack.method = packing_methods().front().name;
+  pack.args = args;
+  int subcommand_exit = 0;
+  add_scene_options(app, pack.scene);
+  app.add_option("--method", pack.method, "packer: " + packing_methods_help())
       ->check(CLI::IsMember(packing_method_names()));
-  add_threads_option(app, threads, "threads (0 = all cores)");
-  app.add_option("--out", out, "write particles, report and profiles into this directory");
-  app.add_option("--repeat", repeat,
+  add_threads_option(app, pack.threads, "threads (0 = all cores)");
+  app.add_option("--out", pack.out, "write particles, report and profiles into this directory");
+  app.add_option("--repeat", pack.repeat,
                  "pour K times with seeds seed .. seed+K-1, spread over the cores; report.json porosity.ensemble "
                  "has the mean, std and standard error over the seeds (the other seeds' files go to seed_S/)");
+  app.add_option("--checkpoint-every", pack.checkpoint_every,
+                 "dem with --out: save the pour every SECONDS of wall time (default 300; 0 = never) and on "
+                 "SIGINT/SIGTERM, beside DIR; `packbed resume DIR` continues it");
+  app.add_flag("--resume", pack.resume, "continue from the checkpoint of --out (what `packbed resume` runs)")->group("");
   add_check_command(app);
   add_analyse_command(app);
   add_compare_command(app);
@@ -31,13 +39,15 @@ int main(int argc, char** argv) {
   add_export_command(app);
   add_slice_command(app);
   add_estimate_command(app);
+  add_resume_command(app, run_command_line, subcommand_exit);
   app.require_subcommand(0, 1);
 
-  install_stage_cleanup();
   try {
-    app.parse(argc, argv);
-    if (app.get_subcommands().empty()) return run_pack(scene, method, threads, out, repeat);
-    return 0;
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+    app.parse(reversed);
+    pack.checkpoint_every_given = app.count("--checkpoint-every") > 0;
+    if (app.get_subcommands().empty()) return run_pack(pack);
+    return subcommand_exit;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -57,4 +67,12 @@ int main(int argc, char** argv) {
     std::cerr << "packbed: failed: " << e.what() << "\n";
     return 1;
   }
+}
+
+}  // namespace
+}  // namespace packbed
+
+int main(int argc, char** argv) {
+  packbed::install_stage_cleanup();
+  return packbed::run_command_line(std::vector<std::string>(argv + 1, argv + argc));
 }

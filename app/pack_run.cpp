@@ -47,6 +47,9 @@ nlohmann::json dem_json(const DemStats& s) {
           {"inserted", s.inserted},
           {"requested", s.requested},
           {"final_kinetic_energy_j", s.final_kinetic_energy},
+          {"checkpoints_written", s.checkpoints_written},
+          {"resumes", s.resumes},
+          {"pack_s_all_segments", s.pack_s},
           {"warnings", s.warnings}};
 }
 
@@ -90,7 +93,8 @@ std::string pour_shortfall(const std::string& method, std::int64_t inserted, std
   return shortfall;
 }
 
-MethodOutput run_drop(const Scene& scene, const std::vector<double>& radii, int, const Progress& progress) {
+MethodOutput run_drop(const Scene& scene, const std::vector<double>& radii, int, const Progress& progress,
+                      const RunControl&) {
   DropResult r = drop_pack(scene, radii, progress);
   std::string shortfall;
   const auto requested = static_cast<std::int64_t>(radii.size());
@@ -100,15 +104,17 @@ MethodOutput run_drop(const Scene& scene, const std::vector<double>& radii, int,
   return {std::move(r.packing), drop_json(r.stats), shortfall};
 }
 
-MethodOutput run_dem(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress) {
-  DemResult r = dem_pack(scene, radii, threads, progress);
+MethodOutput run_dem(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress,
+                     const RunControl& control) {
+  DemResult r = dem_pack(scene, radii, threads, progress, control.checkpoints);
   nlohmann::json report = dem_json(r.stats);
   report["per_particle_step_s"] = r.stats.per_particle_step_s;
   return {std::move(r.packing), report,
           pour_shortfall("dem", r.stats.inserted, r.stats.requested, r.stats.settled, scene.dem.max_time)};
 }
 
-MethodOutput run_rigid(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress) {
+MethodOutput run_rigid(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress,
+                       const RunControl&) {
   RigidResult r = rigid_pack(scene, radii, threads, progress);
   return {std::move(r.packing), rigid_json(r.stats),
           pour_shortfall("rigid", r.stats.inserted, r.stats.requested, r.stats.settled, scene.rigid.max_time)};
@@ -148,7 +154,7 @@ const std::vector<std::string>& compare_methods() {
 }
 
 PackRun pack_and_analyse(const Scene& scene, const std::string& method, int threads,
-                         const Progress& progress, const AnalysisOptions& analysis) {
+                         const Progress& progress, const AnalysisOptions& analysis, const RunControl& control) {
   const PackingMethod* packer = nullptr;
   for (const PackingMethod& m : packing_methods())
     if (m.name == method) packer = &m;
@@ -160,7 +166,7 @@ PackRun pack_and_analyse(const Scene& scene, const std::string& method, int thre
   run.threads = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const std::vector<double> radii = draw_radii(scene);
   const auto start = std::chrono::steady_clock::now();
-  MethodOutput output = packer->pack(scene, radii, run.threads, progress);
+  MethodOutput output = packer->pack(scene, radii, run.threads, progress, control);
   run.packing = std::move(output.packing);
   run.method_report = std::move(output.report);
   run.pour_error = std::move(output.shortfall);

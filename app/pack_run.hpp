@@ -11,6 +11,7 @@
 #include "core/packing.hpp"
 #include "core/progress.hpp"
 #include "core/scene.hpp"
+#include "packers/dem/dem_packer.hpp"
 #include "porosity/analysis.hpp"
 
 namespace packbed {
@@ -36,6 +37,7 @@ struct PackRun {
 inline constexpr int kExitAnalysisFailed = 3;  // packed and written, but the bed could not be analysed
 inline constexpr int kExitPourIncomplete = 4;  // packed, analysed and written, but the pour fell short
 inline constexpr int kExitJobsMissing = 5;     // sweep --collect: tables written, some jobs not finished
+inline constexpr int kExitInterrupted = 6;     // stopped by SIGINT/SIGTERM with a checkpoint: packbed resume
 
 // A command that cannot finish after packing (e.g. calibrate on a bed it cannot analyse): main prints
 // the message and exits with the code.
@@ -52,10 +54,17 @@ struct MethodOutput {
   std::string shortfall;
 };
 
+// What a run may do besides packing: checkpoints of a dem pour (`packbed resume`); the other
+// packers take none.
+struct RunControl {
+  DemCheckpoints checkpoints;
+};
+
 // One packing method: its name, its line in --help, and how to run it.
 struct PackingMethod {
   std::string name, help;
-  MethodOutput (*pack)(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress);
+  MethodOutput (*pack)(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress,
+                       const RunControl& control);
 };
 
 // The packers, one entry each (app/pack_run.cpp): --method, its help, its errors and the dispatch are
@@ -71,7 +80,8 @@ const std::vector<std::string>& compare_methods();
 
 // `analysis`: the stages to run (all by default; sweep and calibrate ask only for their tables').
 PackRun pack_and_analyse(const Scene& scene, const std::string& method, int threads,
-                         const Progress& progress, const AnalysisOptions& analysis = AnalysisOptions{});
+                         const Progress& progress, const AnalysisOptions& analysis = AnalysisOptions{},
+                         const RunControl& control = RunControl{});
 
 // The scene's assumptions or warnings that concern `method` (a note names the method it concerns, or
 // none when it concerns every run).
