@@ -19,6 +19,7 @@
 #include "app/commands.hpp"
 #include "app/pack_run.hpp"
 #include "app/progress_bar.hpp"
+#include "app/seed_runs.hpp"
 #include "app/sweep_grid.hpp"
 #include "app/sweep_jobs.hpp"
 #include "app/sweep_record.hpp"
@@ -42,6 +43,7 @@ struct SweepOptions {
   std::string inserts, plates, methods = "rigid", out;
   std::string emit_jobs, collect;  // DIR of the jobs for a cluster; DIR to gather them from
   int threads = 0;
+  int repeat = 1;  // seeds per design
   bool fit = false;
 };
 
@@ -65,6 +67,7 @@ nlohmann::json arguments_json(const SweepOptions& o, const CLI::App& sweep, cons
       {"inserts", counts(inserts)},
       {"plates", counts(plates)},
       {"methods", methods}};
+  if (o.repeat > 1) args["repeat"] = o.repeat;  // absent for one seed: sweeps saved before --repeat resume
   args.update(overrides_json(sweep));
   return args;
 }
@@ -120,9 +123,12 @@ std::vector<std::string> sweep_methods(const SweepOptions& o) {
   std::vector<std::string> allowed = packing_method_names();
   allowed.push_back(kLiggghts);
   std::vector<std::string> methods = parse_method_list(o.methods, "--method", allowed);
-  if (o.emit_jobs.empty() && std::find(methods.begin(), methods.end(), kLiggghts) != methods.end())
+  const bool liggghts = std::find(methods.begin(), methods.end(), kLiggghts) != methods.end();
+  if (o.emit_jobs.empty() && liggghts)
     throw InputError("--method", "liggghts runs only as emitted jobs (--emit-jobs DIR): each job runs the exported "
                                  "deck under mpirun on the cluster");
+  if (liggghts && o.repeat > 1)
+    throw InputError("--repeat", "not with liggghts jobs (one deck per job): emit one sweep per --seed instead");
   return methods;
 }
 
@@ -293,8 +299,11 @@ void run_sweep(const SweepOptions& o, Grid& g) {
       Job& job = jobs[pending[n]];
       SweepRecord r;
       try {
-        const PackRun run = pack_and_analyse(*job.scene, job.spec.method, 1, nullptr, sweep_analysis());
-        r = sweep_record(run, job.key, preset);
+        if (o.repeat > 1) {
+          r = sweep_record(pack_seeds(*job.scene, job.spec.method, o.repeat, 1, sweep_analysis(), false), job.key, preset);
+        } else {
+          r = sweep_record(pack_and_analyse(*job.scene, job.spec.method, 1, nullptr, sweep_analysis()), job.key, preset);
+        }
       } catch (const InputError& e) {
         r = failed_record(job, preset, e.what());
       } catch (const std::exception& e) {
@@ -359,7 +368,7 @@ void emit_jobs(const SweepOptions& o, const Grid& g) {
     jobs.push_back({job.key, design, job.spec.method, job.scene, job.scene ? std::nullopt : job.record});
   }
   const int threads = o.threads > 0 ? o.threads : 1;
-  emit_sweep_jobs({o.emit_jobs, g.preset, g.args, threads, o.fit}, jobs);
+  emit_sweep_jobs({o.emit_jobs, g.preset, g.args, threads, o.repeat, o.fit}, jobs);
   std::size_t runnable = 0;
   for (const EmittedJob& job : jobs) runnable += job.scene.has_value();
   std::cerr << "packbed: sweep: " << runnable << " jobs emitted into " << o.emit_jobs << " (" << jobs.size() - runnable
@@ -420,6 +429,7 @@ void check_modes(const SweepOptions& o, const CLI::App& sweep) {
 
 void run_command(const SweepOptions& o, const CLI::App& sweep) {
   check_modes(o, sweep);
+  check_repeat(o.repeat);
   if (!o.collect.empty()) return collect_jobs(o);
   Grid g = build_grid(o, sweep);
   if (o.fit) check_fit_possible(g);
@@ -452,6 +462,9 @@ void add_sweep_command(CLI::App& app) {
   sweep->add_option("--collect", o->collect,
                     "gather the finished jobs of an --emit-jobs folder into sweep.csv/.md/.json/.svg there (exit "
                     + std::to_string(kExitJobsMissing) + " naming the missing ones, the tables hold the rest)");
+  sweep->add_option("--repeat", o->repeat,
+                    "pour every design K times (seeds seed .. seed+K-1) and rank by the mean over the seeds; a design "
+                    "within noise of the next (difference below twice its standard error) is marked");
   sweep->add_flag("--fit", o->fit,
                   "fit eps = eps_inf + A exp(-B D'/d) to the first method's designs with inserts, D'/d <= 8, "
                   "ordered ones left out (sweep.json \"fit\", sweep.md, sweep.svg); read by packbed estimate --fit");

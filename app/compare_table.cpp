@@ -128,8 +128,8 @@ CompareTable make_compare_table(const std::vector<CompareEntry>& entries) {
       r.speedup = e.pack_s > 0 ? ref->pack_s / e.pack_s : 0.0;
       if (r.is_reference) r.speedup = 1.0;
       if (!r.is_reference) {
-        r.error_stderr = std::hypot(e.porosity_stderr, ref->porosity_stderr);
-        r.within_noise = r.error_stderr > 0 && std::abs(r.error_abs) < 2 * r.error_stderr;
+        r.error_stderr = difference_stderr(e.porosity_stderr, ref->porosity_stderr);
+        r.within_noise = within_noise(r.error_abs, r.error_stderr);
       }
       for (const CompareCell& c : e.cells) {
         const CompareCell* rc = find_cell(*ref, c.name);

@@ -20,7 +20,7 @@ void check_repeat(int repeat) {
 }
 
 std::vector<PackRun> pack_seeds(const Scene& scene, const std::string& method, int repeat, int threads,
-                                const AnalysisOptions& analysis) {
+                                const AnalysisOptions& analysis, bool print_progress) {
   check_repeat(repeat);
   const int cores = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const int workers = std::min(repeat, cores);
@@ -42,7 +42,8 @@ std::vector<PackRun> pack_seeds(const Scene& scene, const std::string& method, i
       }
       const std::lock_guard<std::mutex> lock(print);
       ++done;
-      std::cerr << "packbed: seed " << seeded.seed << " packed in " << number_text(runs[k].pack_s, 3) << " s"
+      if (print_progress)
+        std::cerr << "packbed: seed " << seeded.seed << " packed in " << number_text(runs[k].pack_s, 3) << " s"
                 << (runs[k].analysis_error.empty() ? ", bulk porosity " + number_text(runs[k].analysis.bulk_mean, 4)
                                                     : ", not analysed")
                 << " (" << done << " of " << repeat << ")\n";

@@ -17,9 +17,10 @@ inline constexpr int kMaxRepeat = 1000;
 // Throws InputError("--repeat") outside 1..kMaxRepeat; call before packing.
 void check_repeat(int repeat);
 
-// The runs in seed order. `threads` is the total (0 = all cores); progress lines go to stderr.
+// The runs in seed order. `threads` is the total (0 = all cores); a progress line per seed goes to
+// stderr unless `print_progress` is false (a sweep prints its own).
 std::vector<PackRun> pack_seeds(const Scene& scene, const std::string& method, int repeat, int threads,
-                                const AnalysisOptions& analysis = AnalysisOptions{});
+                                const AnalysisOptions& analysis = AnalysisOptions{}, bool print_progress = true);
 
 // The ensemble of the runs whose analysis succeeded (the others are named in `excluded`).
 SeedEnsemble ensemble_of(const std::vector<PackRun>& runs, std::vector<std::uint64_t>& excluded);

@@ -105,14 +105,15 @@ std::optional<SweepRecord> collect_job(const fs::path& dir, const nlohmann::json
 
 }  // namespace
 
-std::string job_command(const EmittedJob& job, int threads) {
+std::string job_command(const EmittedJob& job, int threads, int repeat) {
   const std::string t = std::to_string(threads), out = run_dir(job.key), scene = scene_file(job.design);
   std::string run;
   if (job.method == "liggghts")
     run = "(cd " + deck_dir(job.design) + " && mpirun -np " + t + " \"${LIGGGHTS:-liggghts}\" -in in.packbed) && " +
           "\"${PACKBED:-packbed}\" analyse " + deck_dir(job.design) + "/packing.dump --scene " + scene + " --out " + out;
   else
-    run = "\"${PACKBED:-packbed}\" --scene " + scene + " --method " + job.method + " --threads " + t + " --out " + out;
+    run = "\"${PACKBED:-packbed}\" --scene " + scene + " --method " + job.method + " --threads " + t +
+          (repeat > 1 ? " --repeat " + std::to_string(repeat) : "") + " --out " + out;
   return "[ -f " + out + "/report.json ] || " + run;
 }
 
@@ -145,7 +146,7 @@ void emit_sweep_jobs(const JobsRequest& q, const std::vector<EmittedJob>& jobs) 
       write_liggghts_deck(*job.scene, draw_radii(*job.scene), deck.string());
     }
     listed.push_back(manifest_job(job));
-    lines += job_command(job, q.threads) + "\n";
+    lines += job_command(job, q.threads, q.repeat) + "\n";
   }
   if (listed.empty()) throw InputError("--emit-jobs", "no design of the grid can be built: nothing to emit");
   out.directory("runs");

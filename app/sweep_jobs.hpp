@@ -32,12 +32,13 @@ struct JobsRequest {
   std::string preset;
   nlohmann::json arguments;  // the sweep's arguments (what makes two sweeps the same)
   int threads = 1;           // per job
+  int repeat = 1;            // seeds per job (sweep --repeat; the job runs packbed --repeat K)
   bool fit = false;          // --fit was asked for: --collect fits without being told again
 };
 
 // The line of jobs.txt for one job (run from DIR; $PACKBED, $LIGGGHTS override the programs). A job
 // whose runs/<key>/report.json exists is skipped, so rerunning the scripts runs what is missing.
-std::string job_command(const EmittedJob& job, int threads);
+std::string job_command(const EmittedJob& job, int threads, int repeat = 1);
 
 // Checks DIR (new or empty, under the --emit-jobs key), then writes it all-or-nothing.
 void emit_sweep_jobs(const JobsRequest& request, const std::vector<EmittedJob>& jobs);

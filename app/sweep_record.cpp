@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "app/pack_run.hpp"
+#include "app/seed_runs.hpp"
 #include "core/scene_echo.hpp"
 #include "porosity/cell_gap.hpp"
 #include "porosity/correlations.hpp"
@@ -64,6 +65,32 @@ SweepRecord sweep_record(const PackRun& run, const std::string& key, const std::
   return r;
 }
 
+void apply_ensemble(SweepRecord& r, const nlohmann::json& ensemble) {
+  r.seeds = ensemble.at("k").get<int>();
+  r.porosity_mean = ensemble.at("mean").get<double>();
+  r.porosity_std = ensemble.at("std").get<double>();
+  r.porosity_stderr = ensemble.at("stderr").get<double>();
+  r.seed_porosities = ensemble.at("values").get<std::vector<double>>();
+  if (ensemble.contains("excluded_seeds")) r.excluded_seeds = ensemble.at("excluded_seeds").get<std::vector<std::uint64_t>>();
+  for (const nlohmann::json& c : ensemble.at("cells"))
+    for (SweepCell& cell : r.cells)
+      if (cell.name == c.at("name").get<std::string>()) cell.porosity = c.at("mean").get<double>();
+}
+
+SweepRecord sweep_record(const std::vector<PackRun>& runs, const std::string& key, const std::string& preset) {
+  std::size_t base = 0;
+  while (base + 1 < runs.size() && !runs[base].analysis_error.empty()) ++base;
+  SweepRecord r = sweep_record(runs.at(base), key, preset);
+  if (!r.ok) return r;  // no pour could be analysed: retried as one
+  r.pack_s = r.analyse_s = 0.0;
+  for (const PackRun& run : runs) {
+    r.pack_s += run.pack_s;
+    r.analyse_s += run.analyse_s;
+  }
+  apply_ensemble(r, ensemble_json(runs));
+  return r;
+}
+
 SweepRecord sweep_record_from_report(const nlohmann::json& report, const std::string& key, const std::string& preset,
                                      const std::string& method) {
   SweepRecord r;
@@ -106,6 +133,7 @@ SweepRecord sweep_record_from_report(const nlohmann::json& report, const std::st
   r.permeability = k.at("bed").get<double>();
   // The sweep gives no reference porosity, so its gain is the one against De Klerk's.
   r.flow_gain_de_klerk = k.at(k.contains("flow_gain_vs_de_klerk_reference") ? "flow_gain_vs_de_klerk_reference" : "flow_gain").get<double>();
+  if (porosity.contains("ensemble")) apply_ensemble(r, porosity.at("ensemble"));  // a job run with --repeat
   return r;
 }
 
@@ -126,6 +154,10 @@ nlohmann::json to_json(const SweepRecord& r) {
           {"dprime_over_d", number(r.dprime_over_d)},
           {"porosity_mean", number(r.porosity_mean)},
           {"porosity_std", number(r.porosity_std)},
+          {"seeds", r.seeds},
+          {"porosity_stderr", number(r.porosity_stderr)},
+          {"seed_porosities", r.seed_porosities},
+          {"excluded_seeds", r.excluded_seeds},
           {"jeschar", number(r.jeschar)},
           {"sonntag", number(r.sonntag)},
           {"de_klerk", number(r.de_klerk)},
@@ -155,6 +187,10 @@ SweepRecord sweep_record_from_json(const nlohmann::json& j) {
   r.dprime_over_d = number(j, "dprime_over_d");
   r.porosity_mean = number(j, "porosity_mean");
   r.porosity_std = number(j, "porosity_std");
+  r.seeds = j.value("seeds", 1);  // records saved before --repeat are one pour each
+  r.porosity_stderr = j.contains("porosity_stderr") ? number(j, "porosity_stderr") : 0.0;
+  r.seed_porosities = j.value("seed_porosities", std::vector<double>{});
+  r.excluded_seeds = j.value("excluded_seeds", std::vector<std::uint64_t>{});
   r.jeschar = number(j, "jeschar");
   r.sonntag = number(j, "sonntag");
   r.de_klerk = number(j, "de_klerk");

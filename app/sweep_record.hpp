@@ -32,7 +32,13 @@ struct SweepRecord {
   // Free-area weighted mean of the accessible cells' D'/d (for concentric inserts alone every cell has
   // the same gap, D' = D/(2n+1) - t); the correlations are evaluated at it.
   double dprime_over_d = 0.0;
+  // One pour: the bulk porosity and the spread of its control windows. With --repeat K: the mean
+  // over the seeds' bulk porosities and their spread, with the mean's standard error.
   double porosity_mean = 0.0, porosity_std = 0.0;
+  int seeds = 1;                       // pours averaged (1 without --repeat)
+  double porosity_stderr = 0.0;        // standard error of porosity_mean over seeds (0 for one pour)
+  std::vector<double> seed_porosities; // bulk porosity per seed, seed order (empty for one pour)
+  std::vector<std::uint64_t> excluded_seeds;  // pours whose analysis failed
   double jeschar = 0.0, sonntag = 0.0, de_klerk = 0.0;
   // The structure analysis' order detection (q6 bond order): empty when it did not run (records saved
   // before the sweep analysed structure).
@@ -46,6 +52,15 @@ struct SweepRecord {
 };
 
 SweepRecord sweep_record(const PackRun& run, const std::string& key, const std::string& preset);
+
+// Several seeds of one design (sweep --repeat): the record of the first analysed pour, its porosity
+// and cells replaced by the seed ensemble's (porosity.ensemble of report.json, app/seed_runs.hpp);
+// permeability, structure and timings stay that pour's (times summed over the pours).
+SweepRecord sweep_record(const std::vector<PackRun>& runs, const std::string& key, const std::string& preset);
+
+// Puts an ensemble (report.json porosity.ensemble) into a record: porosity_mean/std/stderr, seeds,
+// seed_porosities, excluded_seeds and the cells' porosities.
+void apply_ensemble(SweepRecord& record, const nlohmann::json& ensemble);
 
 // The same record from a run's report.json (what `packbed --out` or `packbed analyse --out` wrote), for
 // a sweep run as separate jobs. `method` is the job's (an analysed LIGGGHTS dump reports "input").

@@ -5,6 +5,8 @@
 #include <map>
 
 #include "app/rank_correlation.hpp"
+#include "core/joined.hpp"
+#include "porosity/sample_stats.hpp"
 #include "report/svg_plot.hpp"
 #include "report/wall_fit_report.hpp"
 #include "report/table_format.hpp"
@@ -18,10 +20,8 @@ std::string design_of(const SweepRecord& r) {
   return cut == std::string::npos ? r.key : r.key.substr(0, cut);
 }
 
-std::string joined(const std::vector<std::string>& items, const std::string& sep) {
-  std::string s;
-  for (const std::string& i : items) s += (s.empty() ? "" : sep) + i;
-  return s;
+bool has_ensembles(const SweepTable& t) {
+  return std::any_of(t.rows.begin(), t.rows.end(), [](const SweepRow& r) { return r.record.seeds > 1; });
 }
 
 // The ranked view: per method in order of first appearance, most porous first; ties keep grid order.
@@ -40,18 +40,28 @@ std::vector<const SweepRow*> ranked(const SweepTable& t) {
   return out;
 }
 
+// With seed ensembles the porosity is the mean ± its standard error over the seeds, the gain ± its
+// standard error, and "≈ next" marks a design within noise of the next one down.
 TextTable ranked_text(const SweepTable& t) {
+  const bool ensembles = has_ensembles(t);
   TextTable x;
-  x.header = {"rank", "method", "inserts", "plates", "D'/d", "porosity", "gain", "k gain", "Jeschar", "Sonntag",
-              "De Klerk", "pack [s]"};
+  x.header = {"rank", "method", "inserts", "plates", "D'/d", ensembles ? "porosity (± s.e.)" : "porosity", "gain",
+              "k gain", "Jeschar", "Sonntag", "De Klerk", "pack [s]"};
+  if (ensembles) x.header.insert(x.header.begin() + 6, {"seeds", "≈ next"});
   for (const SweepRow* r : ranked(t)) {
     const SweepRecord& c = r->record;
-    x.rows.push_back({std::to_string(r->rank), c.method, std::to_string(c.inserts), std::to_string(c.plates),
-                      fmt("%.2f", c.dprime_over_d),
-                      fmt("%.4f", c.porosity_mean) + " ± " + (std::isfinite(c.porosity_std) ? fmt("%.4f", c.porosity_std) : "-"),
-                      r->porosity_gain ? fmt("%+.4f", *r->porosity_gain) : "-",
-                      r->permeability_gain ? fmt("%+.1f %%", 100 * *r->permeability_gain) : "-",
-                      fmt("%.3f", c.jeschar), fmt("%.3f", c.sonntag), fmt("%.3f", c.de_klerk), fmt("%.2f", c.pack_s)});
+    const double spread = c.seeds > 1 ? c.porosity_stderr : c.porosity_std;
+    std::string gain = r->porosity_gain ? fmt("%+.4f", *r->porosity_gain) : "-";
+    if (r->porosity_gain && r->porosity_gain_stderr) gain += " ± " + fmt("%.4f", *r->porosity_gain_stderr);
+    std::vector<std::string> row = {std::to_string(r->rank), c.method, std::to_string(c.inserts), std::to_string(c.plates),
+                                    fmt("%.2f", c.dprime_over_d),
+                                    fmt("%.4f", c.porosity_mean) + " ± " + (std::isfinite(spread) ? fmt("%.4f", spread) : "-"),
+                                    gain,
+                                    r->permeability_gain ? fmt("%+.1f %%", 100 * *r->permeability_gain) : "-",
+                                    fmt("%.3f", c.jeschar), fmt("%.3f", c.sonntag), fmt("%.3f", c.de_klerk),
+                                    fmt("%.2f", c.pack_s)};
+    if (ensembles) row.insert(row.begin() + 6, {std::to_string(c.seeds), r->within_noise_of_next ? "≈" : ""});
+    x.rows.push_back(row);
   }
   return x;
 }
@@ -76,7 +86,7 @@ std::vector<std::string> notes(const SweepTable& t) {
 
 SweepTable make_sweep_table(const std::vector<SweepRecord>& records) {
   SweepTable t;
-  for (const SweepRecord& r : records) t.rows.push_back({r, 0, std::nullopt, std::nullopt});
+  for (const SweepRecord& r : records) t.rows.push_back({r, 0, std::nullopt, std::nullopt, std::nullopt, false});
   // Ranks per method: most porous first, ties by grid order.
   std::map<std::string, std::vector<SweepRow*>> by_method;
   for (SweepRow& r : t.rows)
@@ -86,6 +96,11 @@ SweepTable make_sweep_table(const std::vector<SweepRecord>& records) {
       return a->record.porosity_mean > b->record.porosity_mean;
     });
     for (std::size_t k = 0; k < rows.size(); ++k) rows[k]->rank = static_cast<int>(k + 1);
+    for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
+      const SweepRecord &a = rows[k]->record, &b = rows[k + 1]->record;
+      rows[k]->within_noise_of_next =
+          within_noise(a.porosity_mean - b.porosity_mean, difference_stderr(a.porosity_stderr, b.porosity_stderr));
+    }
   }
   for (SweepRow& r : t.rows) {
     if (!r.record.ok) continue;
@@ -93,6 +108,8 @@ SweepTable make_sweep_table(const std::vector<SweepRecord>& records) {
       if (base.record.ok && base.record.inserts == 0 && base.record.plates == r.record.plates &&
           base.record.method == r.record.method) {
         r.porosity_gain = r.record.porosity_mean - base.record.porosity_mean;
+        if (r.record.seeds > 1 && base.record.seeds > 1 && &base != &r)
+          r.porosity_gain_stderr = difference_stderr(r.record.porosity_stderr, base.record.porosity_stderr);
         if (base.record.permeability > 0) r.permeability_gain = r.record.permeability / base.record.permeability - 1;
         break;
       }
@@ -144,7 +161,7 @@ SweepWallFit fit_sweep(const SweepTable& t, const std::string& method) {
 void write_sweep_csv(std::ostream& out, const SweepTable& t) {
   out << "preset,inserts,plates,method,status,rank,dprime_over_d,porosity_mean,porosity_std,porosity_gain,"
          "permeability_m2,permeability_gain,flow_gain_de_klerk,jeschar,sonntag,de_klerk,particles,pack_s,"
-         "analyse_s,warnings,error\n";
+         "analyse_s,warnings,error,seeds,porosity_stderr,porosity_gain_stderr,within_noise_of_next\n";
   for (const SweepRow& r : t.rows) {
     const SweepRecord& c = r.record;
     out << csv_field(c.preset) << ',' << c.inserts << ',' << c.plates << ',' << c.method << ','
@@ -157,16 +174,26 @@ void write_sweep_csv(std::ostream& out, const SweepTable& t) {
           << exact(c.analyse_s);
     else
       out << ",,,,,,,,,,,,,";
-    out << ',' << csv_field(joined(c.warnings, "; ")) << ',' << csv_field(c.error) << '\n';
+    out << ',' << csv_field(joined(c.warnings, "; ")) << ',' << csv_field(c.error) << ',' << c.seeds << ','
+        << (c.ok ? exact(c.porosity_stderr) : std::string()) << ',' << exact(r.porosity_gain_stderr) << ','
+        << (c.ok ? (r.within_noise_of_next ? "1" : "0") : "") << '\n';
   }
 }
 
 void write_sweep_markdown(std::ostream& out, const SweepTable& t) {
   out << "## Designs ranked by bulk porosity\n\n";
   write_markdown(out, ranked_text(t));
-  out << "\nPorosity: mean ± sample std over the control windows. Gain: porosity minus that of the design "
-         "without inserts (same plates, same method); k gain: Kozeny–Carman (Mehta–Hawley) permeability "
-         "relative to that design. Correlations at D'/d (free-area mean over the accessible cells).\n";
+  if (has_ensembles(t))
+    out << "\nPorosity: mean over the seeds' bulk porosities ± its standard error (with one seed: ± the "
+           "sample std over the control windows). Gain: porosity minus that of the design without inserts "
+           "(same plates, same method) ± its standard error. ≈ next: the difference to the next design down "
+           "is below twice its standard error, so their order is not resolved by these seeds. k gain: "
+           "Kozeny–Carman (Mehta–Hawley) permeability of the first seed relative to that design. Correlations "
+           "at D'/d (free-area mean over the accessible cells).\n";
+  else
+    out << "\nPorosity: mean ± sample std over the control windows. Gain: porosity minus that of the design "
+           "without inserts (same plates, same method); k gain: Kozeny–Carman (Mehta–Hawley) permeability "
+           "relative to that design. Correlations at D'/d (free-area mean over the accessible cells).\n";
   if (t.fidelity) out << "\n" << fidelity_line(*t.fidelity) << "\n";
   if (t.fit) write_wall_fit_markdown(out, t.fit->fit, t.fit->method);
   const std::vector<std::string> n = notes(t);
@@ -233,6 +260,8 @@ nlohmann::json sweep_json(const SweepTable& t) {
     j["rank"] = r.rank;
     j["porosity_gain"] = r.porosity_gain ? nlohmann::json(*r.porosity_gain) : nlohmann::json(nullptr);
     j["permeability_gain"] = r.permeability_gain ? nlohmann::json(*r.permeability_gain) : nlohmann::json(nullptr);
+    j["porosity_gain_stderr"] = r.porosity_gain_stderr ? nlohmann::json(*r.porosity_gain_stderr) : nlohmann::json(nullptr);
+    j["within_noise_of_next"] = r.within_noise_of_next;
     rows.push_back(j);
   }
   nlohmann::json out = {{"designs", rows}};

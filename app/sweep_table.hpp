@@ -19,6 +19,10 @@ struct SweepRow {
   // Against the design with 0 inserts, the same plates and the same method (when the grid holds it):
   std::optional<double> porosity_gain;      // porosity - base porosity
   std::optional<double> permeability_gain;  // permeability / base permeability - 1
+  // With seed ensembles (sweep --repeat): the gain's standard error, and whether this design's mean
+  // is within noise of the next-ranked design of its method (porosity/sample_stats.hpp within_noise).
+  std::optional<double> porosity_gain_stderr;
+  bool within_noise_of_next = false;
 };
 
 struct SweepFidelity {
@@ -51,7 +55,7 @@ SweepWallFit fit_sweep(const SweepTable& table, const std::string& method);
 // sweep.csv, one row per design and method (grid order):
 // preset,inserts,plates,method,status,rank,dprime_over_d,porosity_mean,porosity_std,porosity_gain,
 // permeability_m2,permeability_gain,flow_gain_de_klerk,jeschar,sonntag,de_klerk,particles,pack_s,
-// analyse_s,warnings,error
+// analyse_s,warnings,error,seeds,porosity_stderr,porosity_gain_stderr,within_noise_of_next
 void write_sweep_csv(std::ostream& out, const SweepTable& table);
 // Ranked (per method, most porous first), then fidelity, the fit, then failed designs and warnings.
 void write_sweep_markdown(std::ostream& out, const SweepTable& table);

@@ -36,4 +36,13 @@ inline SampleStats sample_stats(const std::vector<double>& v) {
   return s;
 }
 
+// Two means differ "within noise" when the difference is below twice its standard error (the two
+// standard errors combined); no standard error (single pours) is never within noise.
+inline double difference_stderr(double stderr_a, double stderr_b) {
+  return std::sqrt(stderr_a * stderr_a + stderr_b * stderr_b);
+}
+inline bool within_noise(double difference, double difference_stderr) {
+  return difference_stderr > 0 && std::abs(difference) < 2 * difference_stderr;
+}
+
 }  // namespace packbed

@@ -37,7 +37,7 @@ std::vector<std::string> without_timing(const std::string& csv) {
   const std::vector<std::string> rows = lines(csv);
   for (const std::string& row : rows) {
     std::vector<std::string> f = split_csv_line(row);
-    REQUIRE(f.size() == 21);
+    REQUIRE(f.size() == 25);
     f[17] = f[18] = "";
     std::string joined;
     for (const std::string& x : f) joined += x + ",";
@@ -289,4 +289,61 @@ TEST_CASE("a sweep record of a run whose analysis failed is retryable and keeps 
   nlohmann::json old = packbed::to_json(r);
   old.erase("retryable");  // saved before the key existed: final
   CHECK_FALSE(packbed::sweep_record_from_json(old).retryable);
+}
+
+TEST_CASE("sweep table with seed ensembles: designs within noise of the next are marked", "[unit]") {
+  // Three designs of one method: 0.450 ± 0.001, 0.448 ± 0.001 (2 s.e. of the difference: 0.0028, so
+  // within noise), 0.440 ± 0.001 (0.008 below: resolved).
+  std::vector<SweepRecord> records = {record(0, 0, "rigid", 0.440, 1e-9), record(1, 0, "rigid", 0.448, 1e-9),
+                                      record(2, 0, "rigid", 0.450, 1e-9)};
+  for (SweepRecord& r : records) {
+    r.seeds = 4;
+    r.porosity_stderr = 0.001;
+  }
+  const SweepTable t = make_sweep_table(records);
+  CHECK(t.rows[2].rank == 1);
+  CHECK(t.rows[2].within_noise_of_next);   // 0.450 vs 0.448
+  CHECK_FALSE(t.rows[1].within_noise_of_next);  // 0.448 vs 0.440
+  CHECK_FALSE(t.rows[0].within_noise_of_next);  // last: nothing below
+  REQUIRE(t.rows[1].porosity_gain_stderr);
+  CHECK(*t.rows[1].porosity_gain_stderr == Approx(std::sqrt(2.0) * 0.001));
+  CHECK_FALSE(t.rows[0].porosity_gain_stderr);  // the base itself
+  std::ostringstream csv;
+  write_sweep_csv(csv, t);
+  const std::vector<std::string> row = split_csv_line(lines(csv.str())[3]);  // i2, the first design ranked
+  REQUIRE(row.size() == 25);
+  CHECK(row[21] == "4");
+  CHECK(row[24] == "1");
+}
+
+TEST_CASE("packbed sweep --repeat ranks by the mean of the seeds' pours", "[regression]") {
+  const std::string scene = tiny_scene();
+  const fs::path dir = scratch_dir() / "sweep_repeat";
+  fs::remove_all(dir);
+  const auto r = run_packbed("sweep --scene '" + scene + "' --inserts 0,1 --method drop --repeat 2 --out '" +
+                             (dir / "sweep").string() + "'");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const nlohmann::json sweep = nlohmann::json::parse(slurp(dir / "sweep" / "sweep.json"));
+  for (const nlohmann::json& design : sweep.at("designs")) {
+    const int inserts = design.at("inserts").get<int>();
+    INFO("inserts " << inserts);
+    CHECK(design.at("seeds").get<int>() == 2);
+    // The same pours run one by one (seeds 5 and 6 of the scene) give the per-seed values and the mean.
+    std::vector<double> single;
+    for (int seed : {5, 6}) {
+      const fs::path out = dir / ("i" + std::to_string(inserts) + "_s" + std::to_string(seed));
+      REQUIRE(run_packbed("--method drop --scene '" + scene + "' --inserts " + std::to_string(inserts) + " --seed " +
+                          std::to_string(seed) + " --out '" + out.string() + "'").code == 0);
+      single.push_back(nlohmann::json::parse(slurp(out / "report.json")).at("porosity").at("bulk").at("mean").get<double>());
+    }
+    CHECK(design.at("seed_porosities").get<std::vector<double>>() == single);
+    CHECK(design.at("porosity_mean").get<double>() == Approx((single[0] + single[1]) / 2).epsilon(1e-12));
+    CHECK(design.at("porosity_stderr").get<double>() == Approx(std::abs(single[0] - single[1]) / 2).epsilon(1e-9));
+  }
+  // Another --repeat is another sweep: the saved one is not resumed with it.
+  const auto again = run_packbed("sweep --scene '" + scene + "' --inserts 0,1 --method drop --repeat 3 --out '" +
+                                 (dir / "sweep").string() + "'");
+  CHECK(again.code == 2);
+  CHECK(again.err.find("repeat") != std::string::npos);
 }

@@ -28,7 +28,7 @@ std::vector<std::vector<std::string>> rows_without_timing(const fs::path& csv) {
   std::vector<std::vector<std::string>> rows;
   for (const std::string& line : lines(slurp(csv))) {
     std::vector<std::string> f = split_csv_line(line);
-    REQUIRE(f.size() == 21);
+    REQUIRE(f.size() == 25);
     f[17] = f[18] = "";
     rows.push_back(f);
   }
@@ -169,4 +169,23 @@ TEST_CASE("sweep jobs: bad combinations and foreign folders are input errors wit
   CHECK(over_foreign.code == 2);
   CHECK(over_foreign.err.find("--emit-jobs") != std::string::npos);
   CHECK_FALSE(fs::exists(dir));
+}
+
+TEST_CASE("sweep jobs with --repeat: each job pours the seeds and the collected table is the direct one",
+          "[regression]") {
+  const std::string grid = "sweep --scene '" + tiny_scene() + "' --inserts 0..1 --plates 0 --method drop --repeat 2";
+  const fs::path direct = scratch_dir() / "jobs_repeat_direct", dir = scratch_dir() / "jobs_repeat";
+  fs::remove_all(direct);
+  fs::remove_all(dir);
+  REQUIRE(run_packbed(grid + " --out '" + direct.string() + "'").code == 0);
+  REQUIRE(run_packbed(grid + " --emit-jobs '" + dir.string() + "'").code == 0);
+  CHECK(lines(slurp(dir / "jobs.txt"))[0].find("--repeat 2 --out runs/i0_p0_drop") != std::string::npos);
+  REQUIRE(run_jobs(dir) == 0);
+  const auto collected = run_packbed("sweep --collect '" + dir.string() + "'");
+  INFO(collected.err);
+  REQUIRE(collected.code == 0);
+  const auto rows = rows_without_timing(dir / "sweep.csv");
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[1][21] == "2");  // seeds
+  CHECK(rows == rows_without_timing(direct / "sweep.csv"));
 }
