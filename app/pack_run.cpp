@@ -44,12 +44,14 @@ nlohmann::json dem_json(const DemStats& s) {
           {"rayleigh_time_s", s.rayleigh_time_s},
           {"max_overlap_rel", s.max_overlap_rel},
           {"settled", s.settled},
+          {"settled_by", s.settled_by},
           {"inserted", s.inserted},
           {"requested", s.requested},
           {"final_kinetic_energy_j", s.final_kinetic_energy},
           {"checkpoints_written", s.checkpoints_written},
           {"resumes", s.resumes},
           {"pack_s_all_segments", s.pack_s},
+          {"shortcuts", s.shortcuts},
           {"warnings", s.warnings}};
 }
 

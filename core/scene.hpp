@@ -81,6 +81,13 @@ struct DemParameters {
   double max_time = 3.0;                // [s] physical time limit
   double skin = 0.0;                    // [m]; 0 = 0.25 * smallest diameter (set by resolve)
   double gravity = 9.81;                // [m/s^2]
+  // A shortcut: the Young's moduli of particles and walls times this in dem (and its LIGGGHTS deck),
+  // softer contacts and a time step longer by 1/sqrt(scale); 1 = the materials as given.
+  double stiffness_scale = 1.0;
+  // A shortcut: the bed also counts as settled once no sphere has moved more than this fraction of
+  // the smallest diameter in dem.settle_hold_time (its structure, hence its porosity, is fixed while
+  // the last vibrations die away); 0 = only the kinetic-energy rule.
+  double settle_displacement_fraction = 0.0;
 };
 
 struct DropParameters {

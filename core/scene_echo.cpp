@@ -105,7 +105,10 @@ std::string to_toml(const Scene& s) {
     << "\nsettle_kinetic_energy = " << format_double(d.settle_kinetic_energy)
     << "\nsettle_max_velocity = " << format_double(d.settle_max_velocity)
     << "\nsettle_hold_time = " << format_double(d.settle_hold_time) << "\nmax_time = " << format_double(d.max_time)
-    << "\nskin = " << format_double(d.skin) << "  # 0 = 0.25 x smallest diameter" << "\ngravity = " << format_double(d.gravity) << "\n";
+    << "\nskin = " << format_double(d.skin) << "  # 0 = 0.25 x smallest diameter" << "\ngravity = " << format_double(d.gravity)
+    << "\nstiffness_scale = " << format_double(d.stiffness_scale) << "  # 1 = the materials' own stiffness"
+    << "\nsettle_displacement_fraction = " << format_double(d.settle_displacement_fraction)
+    << "  # 0 = settled by kinetic energy alone\n";
 
   o << "\n[drop]\ntolerance = " << format_double(s.drop.tolerance)
     << "\nmax_events_per_sphere = " << s.drop.max_events_per_sphere << "\nmax_redrops = " << s.drop.max_redrops
@@ -138,7 +141,7 @@ nlohmann::json to_json(const Scene& s) {
   particles["fill_height"] = s.amount.fill_height ? json(*s.amount.fill_height) : json(nullptr);
   const DemParameters& d = s.dem;
   const AnalysisParameters& a = s.analysis;
-  return {
+  json echo = {
       {"name", s.name},
       {"seed", s.seed},
       {"container", {{"diameter", s.container.diameter}, {"height", s.container.height}}},
@@ -176,6 +179,11 @@ nlohmann::json to_json(const Scene& s) {
       {"assumptions", note_texts(s.assumptions)},
       {"warnings", note_texts(s.warnings)},
   };
+  // Only when set: echoes (and sweeps saved) before the shortcut existed stay equal to today's.
+  if (s.dem.stiffness_scale != 1.0) echo["dem"]["stiffness_scale"] = s.dem.stiffness_scale;
+  if (s.dem.settle_displacement_fraction != 0.0)
+    echo["dem"]["settle_displacement_fraction"] = s.dem.settle_displacement_fraction;
+  return echo;
 }
 
 }  // namespace packbed

@@ -188,7 +188,7 @@ void read_particles(const Section& s, Scene& scene) {
 void read_dem(const Section& s, DemParameters& d) {
   s.only({"dt", "rayleigh_fraction", "pouring", "insertion_rate", "insertion_z_min", "insertion_z_max",
           "initial_velocity", "settle_kinetic_energy", "settle_max_velocity", "settle_hold_time", "max_time",
-          "skin", "gravity"});
+          "skin", "gravity", "stiffness_scale", "settle_displacement_fraction"});
   s.number("dt", d.dt);
   s.number("rayleigh_fraction", d.rayleigh_fraction);
   if (auto p = s.choice("pouring", {"rain", "cloud"}))
@@ -203,6 +203,8 @@ void read_dem(const Section& s, DemParameters& d) {
   s.number("max_time", d.max_time);
   s.length("skin", d.skin);
   s.number("gravity", d.gravity);
+  s.number("stiffness_scale", d.stiffness_scale);
+  s.number("settle_displacement_fraction", d.settle_displacement_fraction);
 }
 
 void read_drop(const Section& s, DropParameters& d) {

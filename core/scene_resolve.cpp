@@ -204,8 +204,25 @@ void resolve_dem(Scene& s) {
   require_non_negative("dem.gravity", d.gravity, " m/s^2");
   require_non_negative("dem.insertion_z_min", d.insertion_z_min);
   require_non_negative("dem.insertion_z_max", d.insertion_z_max);
+  if (!(d.stiffness_scale > 0 && d.stiffness_scale <= 1))
+    throw InputError("dem.stiffness_scale", "must be in (0, 1] (got " + num(d.stiffness_scale) + ")");
+  if (d.stiffness_scale < 1)
+    s.warnings.push_back({"dem.stiffness_scale = " + num(d.stiffness_scale) + ": dem softens every contact (Young's moduli x " +
+                              num(d.stiffness_scale) + ", time step x " + num(1 / std::sqrt(d.stiffness_scale)) +
+                              "); a shortcut, check it against a run without it",
+                          {"dem"}});
 
-  const double t_rayleigh = rayleigh_time(s.particle_material, d_min / 2);
+  if (!(d.settle_displacement_fraction >= 0 && d.settle_displacement_fraction < 1))
+    throw InputError("dem.settle_displacement_fraction",
+                     "must be in [0, 1) (got " + num(d.settle_displacement_fraction) + "; 0 = off)");
+  if (d.settle_displacement_fraction > 0)
+    s.warnings.push_back({"dem.settle_displacement_fraction = " + num(d.settle_displacement_fraction) +
+                              ": dem also stops once no sphere moves " + num(d.settle_displacement_fraction) +
+                              " of the smallest diameter in dem.settle_hold_time; a shortcut, check it against a run "
+                              "without it",
+                          {"dem"}});
+
+  const double t_rayleigh = rayleigh_time(dem_material(s.particle_material, d), d_min / 2);
   if (d.dt == 0) {
     d.dt = dem_time_step(d, s.particle_material, d_min / 2);
     s.assumptions.push_back({"dem.dt = " + num(d.rayleigh_fraction) + " x Rayleigh time of the smallest particle = " +
@@ -242,8 +259,14 @@ double outer_face_radius(const Scene& scene) {
   return scene.container.diameter / 2 - t / 2;
 }
 
+Material dem_material(const Material& material, const DemParameters& dem) {
+  Material m = material;
+  m.youngs_modulus *= dem.stiffness_scale;
+  return m;
+}
+
 double dem_time_step(const DemParameters& dem, const Material& particle, double r_min) {
-  return dem.dt > 0 ? dem.dt : dem.rayleigh_fraction * rayleigh_time(particle, r_min);
+  return dem.dt > 0 ? dem.dt : dem.rayleigh_fraction * rayleigh_time(dem_material(particle, dem), r_min);
 }
 
 double rayleigh_time(const Material& m, double radius) {

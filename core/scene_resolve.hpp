@@ -42,8 +42,13 @@ double insert_gap(double container_diameter, int n, double thickness);
 // Rayleigh time of a sphere of radius R: pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = Y / (2(1+nu)).
 double rayleigh_time(const Material& material, double radius);
 
+// A material as dem models it: Young's modulus times dem.stiffness_scale. The DEM packer's contact
+// laws, its time step and the LIGGGHTS deck all take their materials through it.
+Material dem_material(const Material& material, const DemParameters& dem);
+
 // The DEM time step: dem.dt when set, else dem.rayleigh_fraction x the Rayleigh time of the
-// smallest sphere (radius r_min). Resolve, the DEM packer and the LIGGGHTS deck all take it here.
+// smallest sphere (radius r_min) of dem_material(particle). Resolve, the DEM packer and the LIGGGHTS
+// deck all take it here.
 double dem_time_step(const DemParameters& dem, const Material& particle, double r_min);
 // Steps longer than this fraction of the Rayleigh time under-resolve a contact (a warning).
 constexpr double kMaxRayleighFraction = 0.2;

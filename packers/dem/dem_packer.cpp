@@ -57,7 +57,7 @@ void check_inputs(const Scene& scene, const std::vector<double>& radii, int thre
 // under-resolution warning.
 void choose_time_step(const Scene& scene, double r_min, DemStats& st) {
   const DemParameters& prm = scene.dem;
-  st.rayleigh_time_s = rayleigh_time(scene.particle_material, r_min);
+  st.rayleigh_time_s = rayleigh_time(dem_material(scene.particle_material, prm), r_min);
   st.dt_s = dem_time_step(prm, scene.particle_material, r_min);
   if (st.dt_s > kMaxRayleighFraction * st.rayleigh_time_s)
     st.warnings.push_back("dt = " + fmt(st.dt_s) + " s is " + fmt(st.dt_s / st.rayleigh_time_s) +
@@ -85,13 +85,17 @@ struct PourState {
   std::int64_t batches = 0;    // rain batches started
   bool insertion_done = false;
   double hold_start = -1.0;    // [s] since when the bed has been calm; -1 = it is not
+  // The motion rule (dem.settle_displacement_fraction): since when, and the positions by id then.
+  double still_start = -1.0;
+  Eigen::Matrix3Xd still_reference;
+  std::string settled_by;  // which rule ended the pour ("kinetic energy" or "motion"); empty: neither
   pour::InsertionSlab slab;
   std::vector<std::string> warnings;  // the notes made before the loop
   double earlier_wall_s = 0.0;  // wall-clock time of the segments before a resume
   int resumes = 0;
 };
 
-constexpr const char* kCheckpointTag = "packbed dem checkpoint v1";
+constexpr const char* kCheckpointTag = "packbed dem checkpoint v2";
 
 // Identifies the pool and the physics a checkpoint belongs to: FNV-1a over the radii, seed and time step.
 std::uint64_t pool_fingerprint(const Scene& scene, const std::vector<double>& radii, double dt) {
@@ -122,6 +126,9 @@ void write_checkpoint(const std::string& path, std::uint64_t fingerprint, const 
     out.value(pour.batches);
     out.value(pour.insertion_done);
     out.value(pour.hold_start);
+    out.value(pour.still_start);
+    out.value(static_cast<std::int64_t>(pour.still_reference.cols()));
+    out.columns(pour.still_reference, pour.still_reference.cols());
     out.value(pour.slab.z_min);
     out.value(pour.slab.z_max);
     out.value(static_cast<std::uint64_t>(pour.warnings.size()));
@@ -153,6 +160,9 @@ void read_checkpoint(const std::string& path, std::uint64_t fingerprint, Stepper
   pour.batches = in.value<std::int64_t>();
   pour.insertion_done = in.value<bool>();
   pour.hold_start = in.value<double>();
+  pour.still_start = in.value<double>();
+  pour.still_reference.resize(3, static_cast<Eigen::Index>(in.value<std::int64_t>()));
+  in.columns(pour.still_reference);
   pour.slab.z_min = in.value<double>();
   pour.slab.z_max = in.value<double>();
   pour.warnings.resize(static_cast<std::size_t>(in.value<std::uint64_t>()));
@@ -182,18 +192,38 @@ class CheckpointClock {
   std::chrono::steady_clock::time_point last_;
 };
 
+// The motion rule: true once no sphere has moved more than `limit` from where it was when the current
+// window opened, for `hold` of time; a sphere beyond it opens a new window here.
+bool stayed_still(const Stepper<HertzHistory>& stepper, double limit, double hold, PourState& pour) {
+  const auto& p = stepper.particles();
+  const std::vector<std::int32_t>& ids = stepper.ids();
+  const int n = stepper.size();
+  bool moved = pour.still_start < 0 || pour.still_reference.cols() != n;
+  for (int s = 0; s < n && !moved; ++s)
+    moved = (p.position.col(s) - pour.still_reference.col(ids[s])).squaredNorm() > limit * limit;
+  if (moved) {
+    pour.still_reference.resize(3, n);
+    for (int s = 0; s < n; ++s) pour.still_reference.col(ids[s]) = p.position.col(s);
+    pour.still_start = stepper.time();
+    return false;
+  }
+  return stepper.time() - pour.still_start >= hold;
+}
+
 // The stepping loop of the DEM packer, from pour.step up to max_steps: before each step
 // `before_step(s)` may insert spheres and returns whether insertion is complete; once it is, the bed
 // counts as settled when the kinetic energy per sphere and the largest speed stay below the scene's
-// thresholds for dem.settle_hold_time. `save(stopping)` writes a checkpoint when one is due (between
+// thresholds for dem.settle_hold_time, or (still_limit > 0) when no sphere has moved more than
+// still_limit [m] in that time. `save(stopping)` writes a checkpoint when one is due (between
 // steps, so a resumed loop repeats nothing); after a stop request it saves and throws DemInterrupted.
 // Progress is reported against `progress_total` [s] of physical time.
 template <class BeforeStep, class Save>
-bool step_until_settled(Stepper<HertzHistory>& stepper, const DemParameters& prm, std::int64_t max_steps,
-                        double progress_total, const Progress& progress, PourState& pour,
+bool step_until_settled(Stepper<HertzHistory>& stepper, const DemParameters& prm, double still_limit,
+                        std::int64_t max_steps, double progress_total, const Progress& progress, PourState& pour,
                         CheckpointClock& clock, bool checkpointing, BeforeStep before_step, Save save) {
   const double dt = stepper.settings().dt;
   const std::int64_t check_steps = std::max<std::int64_t>(1, std::llround(prm.settle_hold_time / dt / 20));
+
   const std::int64_t progress_steps = 1000;
   for (; pour.step < max_steps; ++pour.step) {
     const std::int64_t s = pour.step;
@@ -207,12 +237,18 @@ bool step_until_settled(Stepper<HertzHistory>& stepper, const DemParameters& prm
     pour.insertion_done = before_step(s);
     stepper.step();
     if (pour.insertion_done && (s + 1) % check_steps == 0) {
+      if (still_limit > 0 && stayed_still(stepper, still_limit, prm.settle_hold_time - 0.5 * dt, pour)) {
+        ++pour.step;
+        pour.settled_by = "motion";
+        return true;
+      }
       const double ke = stepper.kinetic_energy() / std::max(1, stepper.size());
       const double vmax = stepper.max_speed();
       if (ke < prm.settle_kinetic_energy && vmax < prm.settle_max_velocity) {
         if (pour.hold_start < 0) pour.hold_start = stepper.time();
         if (stepper.time() - pour.hold_start >= prm.settle_hold_time - 0.5 * dt) {
           ++pour.step;
+          pour.settled_by = "kinetic energy";
           return true;
         }
       } else {
@@ -304,6 +340,9 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   const double r_max = *std::max_element(radii.begin(), radii.end());
 
   choose_time_step(scene, r_min, st);
+  if (prm.stiffness_scale != 1.0) st.shortcuts.push_back("stiffness_scale = " + fmt(prm.stiffness_scale));
+  if (prm.settle_displacement_fraction > 0)
+    st.shortcuts.push_back("settle_displacement_fraction = " + fmt(prm.settle_displacement_fraction));
 
   // Insertion slab.
   const bool rain = prm.pouring == DemParameters::Pouring::rain;
@@ -313,8 +352,9 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
 
   // Stepper.
   const dem::StepperSettings settings = stepper_settings(scene, st.dt_s, pour.slab.z_max, threads);
-  const auto pp = dem::hertz_history_params(scene.particle_material, scene.particle_material, scene.particle_particle);
-  const auto pw = dem::hertz_history_params(scene.particle_material, scene.wall_material, scene.particle_wall);
+  const Material particle = dem_material(scene.particle_material, prm), wall = dem_material(scene.wall_material, prm);
+  const auto pp = dem::hertz_history_params(particle, particle, scene.particle_particle);
+  const auto pw = dem::hertz_history_params(particle, wall, scene.particle_wall);
   Stepper<HertzHistory> stepper(walls, pp, pw, settings, static_cast<int>(radii.size()));
   const double density = scene.particle_material.density;
   Rng rng(scene.seed ^ 0x9e3779b97f4a7c15ULL);
@@ -351,7 +391,8 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
     ++st.checkpoints_written;
   };
   const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / st.dt_s));
-  st.settled = step_until_settled(stepper, prm, max_steps, prm.max_time, progress, pour, clock, checkpointing,
+  const double still_limit = prm.settle_displacement_fraction * 2 * r_min;  // 0: the motion rule is off
+  st.settled = step_until_settled(stepper, prm, still_limit, max_steps, prm.max_time, progress, pour, clock, checkpointing,
                                   [&](std::int64_t s) {
                                     if (!pour.insertion_done && s % batch_steps == 0) {
                                       const std::size_t want = pour::rain_count_due(prm, pour.batches, batch_steps,
@@ -373,6 +414,7 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
                           fmt(stepper.kinetic_energy() / std::max(1, stepper.size())) + " J, max speed " +
                           fmt(stepper.max_speed()) + " m/s)");
   st.resumes = pour.resumes;
+  st.settled_by = pour.settled_by;
   finish(stepper, wall_clock_start, pour.earlier_wall_s, result);
   if (progress) progress(std::llround(prm.max_time * 1e6), std::llround(prm.max_time * 1e6));
   return result;

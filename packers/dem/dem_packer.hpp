@@ -21,6 +21,7 @@ struct DemStats {
   double per_particle_step_s = 0;  // pack_s / sum over steps of the spheres present
   double final_kinetic_energy = 0;  // [J], translational + rotational, whole bed
   bool settled = false;
+  std::string settled_by;  // "kinetic energy" (dem.settle_*), "motion" (dem.settle_displacement_fraction) or ""
   std::vector<std::string> warnings;  // also every assumption the packer made (insertion region, ...)
   double final_max_overlap_rel = 0;  // largest overlap / smaller diameter in the final packing
   double insertion_z_min = 0, insertion_z_max = 0;  // the slab actually used [m]
@@ -29,6 +30,8 @@ struct DemStats {
   int threads_used = 0;
   int checkpoints_written = 0;  // this segment's (DemCheckpoints)
   int resumes = 0;              // times the run was resumed from a checkpoint
+  // The shortcuts this run took (e.g. "stiffness_scale = 0.1"), each to be checked against a plain run.
+  std::vector<std::string> shortcuts;
 };
 
 struct DemResult {

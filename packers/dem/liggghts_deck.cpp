@@ -303,7 +303,8 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
     if (const Plate* p = std::get_if<Plate>(&w)) plates.push_back(*p);
   }
   const double R = walls.radius;
-  const double t_rayleigh = rayleigh_time(scene.particle_material, r_min);
+  const Material particle = dem_material(scene.particle_material, prm), wall = dem_material(scene.wall_material, prm);
+  const double t_rayleigh = rayleigh_time(particle, r_min);
   const double dt = dem_time_step(prm, scene.particle_material, r_min);
   if (!(prm.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
   const double skin = prm.skin;
@@ -323,8 +324,8 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
        << "create_box 2 domain\n"
        << "neighbor " << num(skin) << " bin\nneigh_modify delay 0\n\n"
        << "# Materials: atom type 1 = particles, 2 = walls.\n"
-       << "fix m1 all property/global youngsModulus peratomtype " << num(scene.particle_material.youngs_modulus) << " "
-       << num(scene.wall_material.youngs_modulus) << "\n"
+       << "fix m1 all property/global youngsModulus peratomtype " << num(particle.youngs_modulus) << " "
+       << num(wall.youngs_modulus) << "\n"
        << "fix m2 all property/global poissonsRatio peratomtype " << num(scene.particle_material.poisson_ratio) << " "
        << num(scene.wall_material.poisson_ratio) << "\n";
   const double e_pp = scene.particle_particle.restitution, e_pw = scene.particle_wall.restitution;

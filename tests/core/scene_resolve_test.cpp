@@ -5,6 +5,8 @@
 
 #include "core/input_error.hpp"
 #include "core/presets.hpp"
+#include "core/scene_echo.hpp"
+#include "core/scene_file.hpp"
 #include "geometry/scene_plan.hpp"
 #include "core/size_distribution.hpp"
 
@@ -130,6 +132,11 @@ TEST_CASE("validation names the key of each bad value", "[unit]") {
   s = base;
   s.inserts.count = -1;
   CHECK(error_key(s) == "inserts.count");
+  for (double scale : {0.0, -0.5, 1.5}) {
+    s = base;
+    s.dem.stiffness_scale = scale;
+    CHECK(error_key(s) == "dem.stiffness_scale");
+  }
   s = base;
   s.rigid.settle_awake_fraction = 1.0;  // the whole bed awake would count as settled
   CHECK(error_key(s) == "rigid.settle_awake_fraction");
@@ -177,4 +184,19 @@ TEST_CASE("thick walls keep every gap at D/(2n+1) - t", "[unit]") {
   CHECK(insert_gap(0.120, 4, 1e-3) == Approx(gap));
   for (std::size_t k = 1; k < r.inserts.radii.size(); ++k)
     CHECK((r.inserts.radii[k] - r.inserts.radii[k - 1]) - r.inserts.thickness == Approx(gap));
+}
+
+TEST_CASE("dem.stiffness_scale: read from the file, echoed only when set, and said as a dem warning", "[unit]") {
+  Scene soft = preset_scene("b", 3);
+  soft.dem.stiffness_scale = 0.1;
+  const Scene resolved = resolve(soft);
+  CHECK(to_json(resolved)["dem"]["stiffness_scale"] == 0.1);
+  CHECK_FALSE(to_json(resolve(preset_scene("b", 3)))["dem"].contains("stiffness_scale"));  // old echoes stay equal
+  bool said = false;
+  for (const Note& w : resolved.warnings) said = said || (w.text.find("dem.stiffness_scale = 0.1") != std::string::npos &&
+                                                          w.methods == std::vector<std::string>{"dem"});
+  CHECK(said);
+  // The TOML echo reads back to the same scene.
+  std::istringstream echo(to_toml(resolved));
+  CHECK(to_json(resolve(parse_scene_toml(echo.str(), "echo.toml")))["dem"]["stiffness_scale"] == 0.1);
 }

@@ -105,3 +105,24 @@ TEST_CASE("Restitution with the no-pull clamp: exact for elastic-ish contacts, h
     CHECK(measured[0] == Approx(measured[2]).margin(3e-3));
   }
 }
+
+TEST_CASE("dem.stiffness_scale softens contacts as Hertz says and keeps the restitution", "[physics]") {
+  // Scaling Y by s: the time step grows by 1/sqrt(s) (Rayleigh time), the contact time by s^-2/5 and
+  // the peak overlap by s^-2/5 (Hertz), and the rebound speed does not change.
+  DemParameters plain, soft;
+  soft.stiffness_scale = 0.1;
+  const double r = 1.5e-3, v = 0.5, e = 0.8;
+  CHECK(dem_time_step(soft, glass(), r) / dem_time_step(plain, glass(), r) == Approx(1 / std::sqrt(0.1)).epsilon(1e-12));
+  CHECK(dem_material(glass(), soft).youngs_modulus == Approx(0.1 * glass().youngs_modulus).epsilon(1e-15));
+  CHECK(dem_material(glass(), soft).poisson_ratio == glass().poisson_ratio);
+  auto impact = [&](const DemParameters& d) {
+    const Material m = dem_material(glass(), d);
+    return head_on(r, v, hertz_history_params(m, m, law(0.0, e)), 0.01 * rayleigh_time(m, r));
+  };
+  const Impact a = impact(plain), b = impact(soft);
+  CHECK(b.contact_time / a.contact_time == Approx(std::pow(0.1, -0.4)).epsilon(5e-3));
+  CHECK(b.max_overlap / a.max_overlap == Approx(std::pow(0.1, -0.4)).epsilon(5e-3));
+  // The damped Hertz law is scale-free in Y: the rebound is the same (about e, 1 % above it here).
+  CHECK(b.rebound_speed / v == Approx(a.rebound_speed / v).epsilon(1e-3));
+  CHECK(a.rebound_speed / v == Approx(e).epsilon(0.02));
+}

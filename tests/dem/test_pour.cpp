@@ -198,3 +198,31 @@ TEST_CASE("dem_pack takes its rain slab and skin from the resolved scene only", 
   scene = small_scene(DemParameters::Pouring::rain, 10);
   CHECK(scene.dem.skin == 0.25 * 2e-3);  // resolve's rule
 }
+
+TEST_CASE("The motion settle rule stops a pour whose spheres have stopped moving, not one still moving",
+          "[regression]") {
+  // The same pour with and without dem.settle_displacement_fraction: identical until the rule fires,
+  // so the beds differ only by what moved after it, which must be a small fraction of a diameter.
+  // A strict energy threshold keeps the plain pour going while the last vibrations die away.
+  Scene scene = small_scene(DemParameters::Pouring::rain, 150);
+  scene.dem.settle_kinetic_energy = 1e-12;
+  scene.dem.settle_max_velocity = 1e-3;
+  scene.dem.max_time = 2.0;
+  const std::vector<double> radii(150, 1e-3);
+  const DemResult plain = dem_pack(scene, radii, 1);
+  REQUIRE(plain.stats.settled);
+  CHECK(plain.stats.settled_by == "kinetic energy");
+  scene.dem.settle_displacement_fraction = 1e-2;
+  const DemResult early = dem_pack(scene, radii, 1);
+  REQUIRE(early.stats.settled);
+  CHECK(early.stats.settled_by == "motion");
+  CHECK(early.stats.steps < plain.stats.steps);
+  CHECK(early.stats.shortcuts == std::vector<std::string>{"settle_displacement_fraction = 0.01"});
+  const double d = 2e-3;
+  const double moved = (early.packing.centres - plain.packing.centres).colwise().norm().maxCoeff();
+  INFO("largest displacement after the rule fired: " << moved / d << " d; steps " << early.stats.steps << " of "
+                                                    << plain.stats.steps);
+  CHECK(moved < 0.05 * d);  // 0.02 d here: the bed still creeps a little after the rule fires
+  // While the rain still falls the rule cannot fire: the last sphere lands after insertion ends.
+  CHECK(early.stats.physical_time_s > 150 / scene.dem.insertion_rate);
+}
