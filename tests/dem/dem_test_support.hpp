@@ -4,6 +4,7 @@
 
 #include "core/scene.hpp"
 #include "core/scene_resolve.hpp"  // rayleigh_time
+#include "geometry/scene_plan.hpp"  // resolve
 #include "geometry/wall_set.hpp"
 #include "packers/dem/contact_material.hpp"
 #include "packers/dem/stepper.hpp"
@@ -50,6 +51,33 @@ inline StepperSettings settings(double dt, const Vec3& g = Vec3::Zero(), double 
   s.gravity = g;
   s.skin = skin;
   return s;
+}
+
+// 20 mm cylinder, one volume-less tube at r = 5 mm (15 mm high), one 1 mm thick plate from the tube
+// to the outer wall, 2 mm glass spheres. Resolved as every run is (slab, skin, time step).
+inline Scene small_pour_scene(DemParameters::Pouring pouring, int count) {
+  Scene s;
+  s.name = "dem_small";
+  s.container.diameter = 0.020;
+  s.container.height = 0.06;
+  s.inserts.count = 1;
+  s.inserts.thickness = 0.0;
+  s.inserts.height = 0.015;
+  s.inserts.radii = {0.005};
+  s.plates.count = 1;
+  s.plates.thickness = 1e-3;
+  s.plates.inner_radius = 0.005;
+  s.plates.height = 0.015;
+  s.plates.angles = {0.3};
+  s.sizes.classes = {{2e-3, 1.0}};
+  s.amount.count = count;
+  s.particle_material = Material{"glass", 1e8, 0.23, 2500};
+  s.wall_material = s.particle_material;
+  s.dem.pouring = pouring;
+  s.dem.insertion_rate = 4000;
+  s.dem.max_time = 0.6;
+  s.seed = 42;
+  return resolve(s);
 }
 
 }  // namespace packbed::dem::test

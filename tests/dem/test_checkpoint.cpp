@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include "core/stop_request.hpp"
-#include "geometry/scene_plan.hpp"
 #include "packers/dem/dem_packer.hpp"
 #include "tests/dem/dem_test_support.hpp"
 #include "tests/scratch_dir.hpp"
@@ -30,30 +29,16 @@ Stepper<HertzHistory> column(int capacity) {
   return s;
 }
 
-// 20 mm cylinder with a tube and a plate (as tests/dem/test_pour.cpp), 2 mm glass spheres.
+// The small scene of the pour tests; the cloud is thrown down at 0.5 m/s into a 40 mm cylinder for
+// 8 ms (as the thread test does), the rain settles.
 Scene pour_scene(DemParameters::Pouring pouring, int count) {
-  Scene s;
-  s.name = "dem_checkpoint";
-  s.container.diameter = pouring == DemParameters::Pouring::cloud ? 0.040 : 0.020;
-  s.container.height = 0.06;
-  s.inserts.count = 1;
-  s.inserts.height = 0.015;
-  s.inserts.radii = {0.005};
-  s.plates.count = 1;
-  s.plates.thickness = 1e-3;
-  s.plates.inner_radius = 0.005;
-  s.plates.height = 0.015;
-  s.plates.angles = {0.3};
-  s.sizes.classes = {{2e-3, 1.0}};
-  s.amount.count = count;
-  s.particle_material = Material{"glass", 1e8, 0.23, 2500};
-  s.wall_material = s.particle_material;
-  s.dem.pouring = pouring;
-  s.dem.insertion_rate = 4000;
-  s.dem.initial_velocity = pouring == DemParameters::Pouring::cloud ? 0.5 : 0.0;
-  s.dem.max_time = pouring == DemParameters::Pouring::cloud ? 0.008 : 0.6;
-  s.seed = 42;
-  return resolve(s);
+  Scene s = small_pour_scene(pouring, count);
+  if (pouring == DemParameters::Pouring::cloud) {
+    s.container.diameter = 0.040;
+    s.dem.initial_velocity = 0.5;
+    s.dem.max_time = 0.008;
+  }
+  return s;
 }
 
 // A progress callback that asks for a stop at its n-th call (every 1000 steps).

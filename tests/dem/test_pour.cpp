@@ -10,37 +10,12 @@
 #include "geometry/wall.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/dem/dem_packer.hpp"
+#include "tests/dem/dem_test_support.hpp"
 
 using namespace packbed;
+using packbed::dem::test::small_pour_scene;
 
 namespace {
-
-// 20 mm cylinder, one volume-less tube at r = 5 mm (15 mm high), one 1 mm thick plate from the tube
-// to the outer wall, 2 mm glass spheres. Resolved as every run is (slab, skin, time step).
-Scene small_scene(DemParameters::Pouring pouring, int count) {
-  Scene s;
-  s.name = "dem_small";
-  s.container.diameter = 0.020;
-  s.container.height = 0.06;
-  s.inserts.count = 1;
-  s.inserts.thickness = 0.0;
-  s.inserts.height = 0.015;
-  s.inserts.radii = {0.005};
-  s.plates.count = 1;
-  s.plates.thickness = 1e-3;
-  s.plates.inner_radius = 0.005;
-  s.plates.height = 0.015;
-  s.plates.angles = {0.3};
-  s.sizes.classes = {{2e-3, 1.0}};
-  s.amount.count = count;
-  s.particle_material = Material{"glass", 1e8, 0.23, 2500};
-  s.wall_material = s.particle_material;
-  s.dem.pouring = pouring;
-  s.dem.insertion_rate = 4000;
-  s.dem.max_time = 0.6;
-  s.seed = 42;
-  return resolve(s);
-}
 
 void check_contained(const Scene& scene, const DemResult& r) {
   const WallSet walls = build_walls(scene);
@@ -58,7 +33,7 @@ void check_contained(const Scene& scene, const DemResult& r) {
 }  // namespace
 
 TEST_CASE("Rain pour into a scene with a tube and a plate stays inside, with small overlaps", "[regression]") {
-  const Scene scene = small_scene(DemParameters::Pouring::rain, 150);
+  const Scene scene = small_pour_scene(DemParameters::Pouring::rain, 150);
   const std::vector<double> radii(150, 1e-3);
   const DemResult r = dem_pack(scene, radii, 1);
   for (const auto& w : r.stats.warnings) WARN(w);
@@ -80,7 +55,7 @@ TEST_CASE("Same seed gives identical packings for one and two threads (dem_pack)
   // 700 spheres: above the stepper's 600 per thread, so a second thread really runs (with fewer the
   // team shrinks to one and the comparison would prove nothing). A cloud thrown down at 0.5 m/s onto
   // the floor, the tube and the plate: 8 ms of impacts and contacts across both threads' blocks.
-  Scene scene = small_scene(DemParameters::Pouring::cloud, 700);
+  Scene scene = small_pour_scene(DemParameters::Pouring::cloud, 700);
   scene.container.diameter = 0.040;
   scene.dem.initial_velocity = 0.5;
   scene.dem.max_time = 0.008;
@@ -106,7 +81,7 @@ TEST_CASE("Same seed gives identical packings for one and two threads (dem_pack)
 
 TEST_CASE("Narrow gaps between tubes (D'/d = 2.3) fill without spheres crossing walls", "[regression]") {
   // Two volume-less tubes, D' = D/5 = 2.3 d with d = 2 mm.
-  Scene scene = small_scene(DemParameters::Pouring::rain, 160);
+  Scene scene = small_pour_scene(DemParameters::Pouring::rain, 160);
   const double d = 2e-3, dprime = 2.3 * d;
   scene.container.diameter = 5 * dprime;
   scene.inserts.count = 2;
@@ -128,7 +103,7 @@ TEST_CASE("Narrow gaps between tubes (D'/d = 2.3) fill without spheres crossing 
 }
 
 TEST_CASE("Cloud insertion that cannot place the whole pool says so", "[unit]") {
-  Scene scene = small_scene(DemParameters::Pouring::cloud, 400);
+  Scene scene = small_pour_scene(DemParameters::Pouring::cloud, 400);
   scene.dem.insertion_z_min = 0.02;
   scene.dem.insertion_z_max = 0.025;  // room for a few dozen spheres only
   scene.dem.max_time = 0.008;
@@ -161,11 +136,11 @@ TEST_CASE("A resolved cloud scene gets a slab that holds the whole pool", "[unit
 }
 
 TEST_CASE("dem_pack rejects bad parameters with the key named", "[unit]") {
-  Scene scene = small_scene(DemParameters::Pouring::rain, 10);
+  Scene scene = small_pour_scene(DemParameters::Pouring::rain, 10);
   const std::vector<double> radii(10, 1e-3);
   scene.dem.insertion_rate = 0;
   CHECK_THROWS_AS(dem_pack(scene, radii, 1), InputError);
-  scene = small_scene(DemParameters::Pouring::rain, 10);
+  scene = small_pour_scene(DemParameters::Pouring::rain, 10);
   CHECK_THROWS_AS(dem_pack(scene, radii, 0), InputError);
   CHECK_THROWS_AS(dem_pack(scene, {}, 1), InputError);
   scene.dem.dt = 0.5 * 0.5 * 2.7e-5;  // fine
@@ -189,13 +164,13 @@ TEST_CASE("dem_pack takes its rain slab and skin from the resolved scene only", 
     }
     return std::string("none");
   };
-  Scene scene = small_scene(DemParameters::Pouring::rain, 10);
+  Scene scene = small_pour_scene(DemParameters::Pouring::rain, 10);
   scene.dem.insertion_z_min = scene.dem.insertion_z_max = 0;  // as if never resolved: no rule of its own
   CHECK(key_of(scene) == "dem.insertion_z_max");
-  scene = small_scene(DemParameters::Pouring::rain, 10);
+  scene = small_pour_scene(DemParameters::Pouring::rain, 10);
   scene.dem.skin = 0;
   CHECK(key_of(scene) == "dem.skin");
-  scene = small_scene(DemParameters::Pouring::rain, 10);
+  scene = small_pour_scene(DemParameters::Pouring::rain, 10);
   CHECK(scene.dem.skin == 0.25 * 2e-3);  // resolve's rule
 }
 
@@ -204,7 +179,7 @@ TEST_CASE("The motion settle rule stops a pour whose spheres have stopped moving
   // The same pour with and without dem.settle_displacement_fraction: identical until the rule fires,
   // so the beds differ only by what moved after it, which must be a small fraction of a diameter.
   // A strict energy threshold keeps the plain pour going while the last vibrations die away.
-  Scene scene = small_scene(DemParameters::Pouring::rain, 150);
+  Scene scene = small_pour_scene(DemParameters::Pouring::rain, 150);
   scene.dem.settle_kinetic_energy = 1e-12;
   scene.dem.settle_max_velocity = 1e-3;
   scene.dem.max_time = 2.0;
