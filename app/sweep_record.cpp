@@ -19,6 +19,15 @@ double number(const nlohmann::json& j, const char* key) {
   return v.is_null() ? std::nan("") : v.get<double>();
 }
 
+// D'/d of the design from its cells, and the correlations at it: one rule for records made from a
+// run and from a report.
+void set_gap_and_correlations(SweepRecord& r, const std::vector<porosity::CellGap>& gaps) {
+  r.dprime_over_d = porosity::design_gap_over_d(gaps, r.D_over_d);
+  r.jeschar = porosity::jeschar_porosity(r.dprime_over_d);
+  r.sonntag = porosity::sonntag_porosity(r.dprime_over_d);
+  r.de_klerk = porosity::de_klerk_porosity(r.dprime_over_d);
+}
+
 }  // namespace
 
 SweepRecord sweep_record(const PackRun& run, const std::string& key, const std::string& preset) {
@@ -47,21 +56,16 @@ SweepRecord sweep_record(const PackRun& run, const std::string& key, const std::
     r.cells.push_back({c.cell.name, c.porosity, c.accessible});
     gaps.push_back({c.cell.area, c.gap_over_d, c.accessible});
   }
-  r.dprime_over_d = porosity::design_gap_over_d(gaps, a.D_over_d);
+  set_gap_and_correlations(r, gaps);
   r.porosity_mean = a.bulk_mean;
   r.porosity_std = a.bulk_std;
-  r.jeschar = porosity::jeschar_porosity(r.dprime_over_d);
-  r.sonntag = porosity::sonntag_porosity(r.dprime_over_d);
-  r.de_klerk = porosity::de_klerk_porosity(r.dprime_over_d);
   if (a.structure) {
     r.ordered = a.structure->ordered;
     r.crystal_fraction = a.structure->crystal_fraction;
   }
   r.permeability = a.permeability;
   r.flow_gain_de_klerk = a.flow_gain;
-  r.pack_s = run.pack_s;
   r.analyse_s = run.analyse_s;
-  r.scene = to_json(run.scene);
   return r;
 }
 
@@ -119,12 +123,9 @@ SweepRecord sweep_record_from_report(const nlohmann::json& report, const std::st
     r.cells.push_back({c.at("name").get<std::string>(), number(c, "porosity"), c.at("accessible").get<bool>()});
     gaps.push_back({c.at("area").get<double>(), c.at("gap_over_d").get<double>(), c.at("accessible").get<bool>()});
   }
-  r.dprime_over_d = porosity::design_gap_over_d(gaps, r.D_over_d);
+  set_gap_and_correlations(r, gaps);
   r.porosity_mean = number(porosity.at("bulk"), "mean");
   r.porosity_std = number(porosity.at("bulk"), "std");
-  r.jeschar = porosity::jeschar_porosity(r.dprime_over_d);
-  r.sonntag = porosity::sonntag_porosity(r.dprime_over_d);
-  r.de_klerk = porosity::de_klerk_porosity(r.dprime_over_d);
   if (report.contains("structure")) {
     r.ordered = report.at("structure").at("ordered").get<bool>();
     r.crystal_fraction = report.at("structure").at("crystal_fraction").get<double>();
