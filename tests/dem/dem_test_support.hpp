@@ -1,6 +1,7 @@
 #pragma once
 // Small builders shared by the DEM tests: materials, effective constants, a stepper without walls.
 #include <cmath>
+#include <functional>
 
 #include "core/scene.hpp"
 #include "core/scene_resolve.hpp"  // rayleigh_time
@@ -55,7 +56,10 @@ inline StepperSettings settings(double dt, const Vec3& g = Vec3::Zero(), double 
 
 // 20 mm cylinder, one volume-less tube at r = 5 mm (15 mm high), one 1 mm thick plate from the tube
 // to the outer wall, 2 mm glass spheres. Resolved as every run is (slab, skin, time step).
-inline Scene small_pour_scene(DemParameters::Pouring pouring, int count) {
+// `change` edits the raw scene before it is resolved, so the slab, skin and time step follow the
+// edited geometry and materials as in a real run.
+inline Scene small_pour_scene(DemParameters::Pouring pouring, int count,
+                              const std::function<void(Scene&)>& change = {}) {
   Scene s;
   s.name = "dem_small";
   s.container.diameter = 0.020;
@@ -77,6 +81,7 @@ inline Scene small_pour_scene(DemParameters::Pouring pouring, int count) {
   s.dem.insertion_rate = 4000;
   s.dem.max_time = 0.6;
   s.seed = 42;
+  if (change) change(s);
   return resolve(s);
 }
 

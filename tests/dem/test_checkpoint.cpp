@@ -32,13 +32,12 @@ Stepper<HertzHistory> column(int capacity) {
 // The small scene of the pour tests; the cloud is thrown down at 0.5 m/s into a 40 mm cylinder for
 // 8 ms (as the thread test does), the rain settles.
 Scene pour_scene(DemParameters::Pouring pouring, int count) {
-  Scene s = small_pour_scene(pouring, count);
-  if (pouring == DemParameters::Pouring::cloud) {
+  return small_pour_scene(pouring, count, [pouring](Scene& s) {
+    if (pouring != DemParameters::Pouring::cloud) return;
     s.container.diameter = 0.040;
     s.dem.initial_velocity = 0.5;
     s.dem.max_time = 0.008;
-  }
-  return s;
+  });
 }
 
 // A progress callback that asks for a stop at its n-th call (every 1000 steps).

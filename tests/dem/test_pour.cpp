@@ -55,10 +55,11 @@ TEST_CASE("Same seed gives identical packings for one and two threads (dem_pack)
   // 700 spheres: above the stepper's 600 per thread, so a second thread really runs (with fewer the
   // team shrinks to one and the comparison would prove nothing). A cloud thrown down at 0.5 m/s onto
   // the floor, the tube and the plate: 8 ms of impacts and contacts across both threads' blocks.
-  Scene scene = small_pour_scene(DemParameters::Pouring::cloud, 700);
-  scene.container.diameter = 0.040;
-  scene.dem.initial_velocity = 0.5;
-  scene.dem.max_time = 0.008;
+  Scene scene = small_pour_scene(DemParameters::Pouring::cloud, 700, [](Scene& s) {
+    s.container.diameter = 0.040;
+    s.dem.initial_velocity = 0.5;
+    s.dem.max_time = 0.008;
+  });
   const std::vector<double> radii(700, 1e-3);
   const DemResult a = dem_pack(scene, radii, 2);
   REQUIRE(a.packing.size() == 700);
@@ -81,14 +82,15 @@ TEST_CASE("Same seed gives identical packings for one and two threads (dem_pack)
 
 TEST_CASE("Narrow gaps between tubes (D'/d = 2.3) fill without spheres crossing walls", "[regression]") {
   // Two volume-less tubes, D' = D/5 = 2.3 d with d = 2 mm.
-  Scene scene = small_pour_scene(DemParameters::Pouring::rain, 160);
   const double d = 2e-3, dprime = 2.3 * d;
-  scene.container.diameter = 5 * dprime;
-  scene.inserts.count = 2;
-  scene.inserts.radii = {0.5 * dprime, 1.5 * dprime};
-  scene.inserts.height = 0.03;
-  scene.plates = RadialPlates{};
-  scene.dem.insertion_rate = 6000;
+  const Scene scene = small_pour_scene(DemParameters::Pouring::rain, 160, [&](Scene& s) {
+    s.container.diameter = 5 * dprime;
+    s.inserts.count = 2;
+    s.inserts.radii = {0.5 * dprime, 1.5 * dprime};
+    s.inserts.height = 0.03;
+    s.plates = RadialPlates{};
+    s.dem.insertion_rate = 6000;
+  });
   const std::vector<double> radii(160, d / 2);
   const DemResult r = dem_pack(scene, radii, 1);
   for (const auto& w : r.stats.warnings) WARN(w);
