@@ -49,6 +49,7 @@ nlohmann::json dem_json(const DemStats& s) {
           {"requested", s.requested},
           {"final_kinetic_energy_j", s.final_kinetic_energy},
           {"checkpoints_written", s.checkpoints_written},
+          {"checkpoint_s", s.checkpoint_s},
           {"resumes", s.resumes},
           {"pack_s_all_segments", s.pack_s},
           {"shortcuts", s.shortcuts},

@@ -386,9 +386,11 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   if (checkpointing) deferral.emplace();
   CheckpointClock clock(checkpoints);
   auto save = [&] {
+    const auto start = std::chrono::steady_clock::now();
     const double wall_s = pour.earlier_wall_s + seconds_since(wall_clock_start);
     write_checkpoint(checkpoints.path, fingerprint, stepper, pour, rng, wall_s);
     ++st.checkpoints_written;
+    st.checkpoint_s += seconds_since(start);
   };
   const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / st.dt_s));
   const double still_limit = prm.settle_displacement_fraction * 2 * r_min;  // 0: the motion rule is off

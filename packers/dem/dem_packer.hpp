@@ -29,6 +29,7 @@ struct DemStats {
   // 600 spheres per thread (packers/dem/stepper.hpp). Results do not depend on it.
   int threads_used = 0;
   int checkpoints_written = 0;  // this segment's (DemCheckpoints)
+  double checkpoint_s = 0;      // wall-clock time spent writing them
   int resumes = 0;              // times the run was resumed from a checkpoint
   // The shortcuts this run took (e.g. "stiffness_scale = 0.1"), each to be checked against a plain run.
   std::vector<std::string> shortcuts;
