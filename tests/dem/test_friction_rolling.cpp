@@ -129,3 +129,30 @@ TEST_CASE("Tangential law: a sliding contact sits on the cone |F_t| = mu F_n and
   CHECK(sliding > 100);
   CHECK(sticking > 100);
 }
+
+TEST_CASE("A sphere slides down a plate's face and along its end edge at g (sin - mu cos)", "[physics]") {
+  // The walls of the walled beds, against the exact answer LIGGGHTS also gives for its STL plates
+  // (bench/liggghts/edge_contact): gravity at 45 degrees into a vertical plate, mu = 0.19, so the
+  // sphere slides (tan 45 > 3.5 mu) with a_z = g / sqrt 2 (1 - mu) and spins up at 5/2 mu g_n / r.
+  const double mu = 0.19, g = 9.81, g_n = g / std::sqrt(2.0);
+  const double dt = 0.1 * rayleigh_time(glass(), kR);
+  WallSet walls = no_walls();
+  walls.walls.push_back(Plate{0.0, 0.01, 0.05, 0.0, 0.1});  // along +x from r = 10 mm, volume-less
+  const double y_star = effective_youngs_modulus(glass(), glass());
+  const double delta = std::pow(3 * mass_of(kR) * g_n / (4 * y_star * std::sqrt(kR)), 2.0 / 3.0);
+  struct Case {
+    const char* name;
+    Vec3 start, gravity;
+  };
+  for (const Case& c : {Case{"face", Vec3(0.03, kR - delta, 0.05), Vec3(0, -g_n, -g_n)},
+                        Case{"end edge", Vec3(0.01 - (kR - delta), 0, 0.05), Vec3(g_n, 0, -g_n)}}) {
+    INFO(c.name);
+    const auto pw = params(mu, 0.5);
+    Stepper<HertzHistory> s(walls, pw, pw, settings(dt, c.gravity), 1);
+    s.add(c.start, Vec3::Zero(), kR, glass().density);
+    while (s.time() < 0.02) s.step();
+    const auto& p = s.particles();
+    CHECK(p.velocity(2, 0) == Approx(-g_n * (1 - mu) * s.time()).epsilon(5e-3));
+    CHECK(p.angular_velocity.col(0).norm() == Approx(2.5 * mu * g_n / kR * s.time()).epsilon(5e-3));
+  }
+}
