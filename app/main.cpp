@@ -14,6 +14,7 @@ namespace {
 int run_command_line(const std::vector<std::string>& args) {
   CLI::App app{"packbed: pack spheres into cylinders with concentric inserts and radial plates, "
                "measure porosity"};
+  app.name("packbed");  // parse(args) has no argv[0] to take it from
   app.set_version_flag("--version", std::string("packbed ") + PACKBED_VERSION);
   PackCommand pack;
   pack.method = packing_methods().front().name;
