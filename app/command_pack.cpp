@@ -1,6 +1,7 @@
 // `packbed --method NAME` (app/pack_run.cpp lists the methods): load scene → pack → analyse → write. No physics here.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "app/commands.hpp"
@@ -35,6 +36,12 @@ RunControl checkpoint_control(const PackCommand& c, const Scene& scene) {
   }
   if (c.method == "dem" && !c.out.empty() && c.repeat == 1 && (c.checkpoint_every > 0 || c.resume)) {
     control.checkpoints = {checkpoint_state_file(c.out), c.checkpoint_every, c.resume};
+    std::error_code ec;
+    if (c.resume && !std::filesystem::exists(control.checkpoints.path, ec)) {
+      // Killed before its first checkpoint: nothing was saved, so the pour starts again.
+      std::cerr << "packbed: note: " << c.out << " was stopped before its first checkpoint; pouring from the start\n";
+      control.checkpoints.resume = false;
+    }
     if (!c.resume && start_checkpoint(c.out, c.args, scene))
       std::cerr << "packbed: note: replaced the checkpoint of an earlier, unfinished run of " << c.out << "\n";
   }

@@ -66,6 +66,26 @@ TEST_CASE("A dem run killed after a periodic checkpoint resumes to the same part
   CHECK(slurp(out / "particles.csv") == slurp(dir / "plain" / "particles.csv"));
 }
 
+TEST_CASE("A dem run killed before its first checkpoint is poured again by resume", "[integration]") {
+  const std::string scene = soft_scene();
+  const fs::path dir = scratch_dir() / "resume_early";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const BinaryRun plain = run_packbed("--method dem --scene '" + scene + "' --threads 1 --out '" + (dir / "plain").string() + "'");
+  REQUIRE(plain.code == 0);
+  const fs::path out = dir / "early", command = dir / ".early.checkpoint" / "command.json";
+  const std::string script = "'" + std::string(PACKBED_BINARY) + "' --method dem --scene '" + scene + "' --out '" +
+                             out.string() + "' >/dev/null 2>&1 & pid=$!; for i in $(seq 600); do [ -f '" +
+                             command.string() + "' ] && break; sleep 0.01; done; kill -KILL $pid; wait $pid; true";
+  REQUIRE(std::system(script.c_str()) == 0);
+  REQUIRE(fs::exists(command));
+  const BinaryRun resumed = run_packbed("resume '" + out.string() + "'");
+  INFO(resumed.err);
+  REQUIRE(resumed.code == 0);
+  CHECK(resumed.err.find("before its first checkpoint") != std::string::npos);
+  CHECK(slurp(out / "particles.csv") == slurp(dir / "plain" / "particles.csv"));
+}
+
 TEST_CASE("Checkpoint and resume refuse what they cannot do, naming the key", "[integration]") {
   const std::string scene = soft_scene();
   const fs::path dir = scratch_dir() / "resume_refused";
