@@ -3,6 +3,7 @@
 // the porosity layer. Cells are cubes of edge `cell_size`; indices outside the box are clamped to the
 // boundary cells, so points may stray slightly outside without being lost.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -10,6 +11,22 @@
 #include "core/vec.hpp"
 
 namespace packbed {
+
+// Cells per axis for a grid over a box of size `extent` with cells of about `cell`, capped at
+// 4 n + 64 cells for n spheres: a sphere flown far away widens the cells (the longest axis halved
+// until the grid fits) instead of allocating an enormous grid. `round_up`: counts from ceil (the
+// caller then widens the cells to cover the box) or from floor (cells at least `cell` wide).
+inline std::array<int, 3> capped_cell_counts(const Vec3& extent, double cell, std::size_t n, bool round_up) {
+  const double max_cells = 4.0 * static_cast<double>(n) + 64.0;
+  auto rounded = [round_up](double v) { return std::max(1.0, round_up ? std::ceil(v) : std::floor(v)); };
+  double count[3];
+  for (int k = 0; k < 3; ++k) count[k] = rounded(extent[k] / cell);
+  while (count[0] * count[1] * count[2] > max_cells) {
+    const int k = static_cast<int>(std::max_element(count, count + 3) - count);
+    count[k] = rounded(count[k] / 2);
+  }
+  return {static_cast<int>(count[0]), static_cast<int>(count[1]), static_cast<int>(count[2])};
+}
 
 class CellGrid {
  public:

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "geometry/cell_grid.hpp"
+
 #include "geometry/wall.hpp"
 
 namespace packbed::dem {
@@ -36,15 +38,9 @@ struct Bins {
       lo = x.leftCols(n).rowwise().minCoeff();
       hi = x.leftCols(n).rowwise().maxCoeff();
     }
-    const double max_cells = 4.0 * n + 64.0;
-    double count[3];
-    for (int k = 0; k < 3; ++k) count[k] = std::max(1.0, std::floor((hi[k] - lo[k]) / cutoff));
-    while (count[0] * count[1] * count[2] > max_cells) {
-      const int k = static_cast<int>(std::max_element(count, count + 3) - count);
-      count[k] = std::max(1.0, std::floor(count[k] / 2));
-    }
+    const std::array<int, 3> count = capped_cell_counts(hi - lo, cutoff, static_cast<std::size_t>(n), false);
     for (int k = 0; k < 3; ++k) {
-      dims[k] = static_cast<int>(count[k]);
+      dims[k] = count[k];
       const double extent = hi[k] - lo[k];
       inv_size[k] = extent > 0 ? dims[k] / extent : 0.0;
     }

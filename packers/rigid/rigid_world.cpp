@@ -125,7 +125,7 @@ void World::refresh_bins() {
     resting_count_ = static_cast<int>(resting.size());
     resting_stale_ = 0;
     bins_r_max_ = r_max_;
-    bins_.rebuild(lo, hi, 2 * r_max_ * (1 + kSlopRel), 4.0 * size() + 64.0, resting, x_, r_);
+    bins_.rebuild(lo, hi, 2 * r_max_ * (1 + kSlopRel), static_cast<std::size_t>(size()), resting, x_, r_);
   }
   rebuild_moving();
 }
@@ -540,7 +540,7 @@ double World::max_overlap_rel() const {
     hi = hi.cwiseMax(x);
   }
   SphereBins bins;
-  bins.rebuild(lo, hi, 2 * r_max_, 4.0 * size() + 64.0, all, x_, r_);
+  bins.rebuild(lo, hi, 2 * r_max_, static_cast<std::size_t>(size()), all, x_, r_);
   double worst = 0.0;
   for (int a = 0; a < size(); ++a) {
     bins.for_each_resting(x_[a], r_[a] + r_max_, [&](const SphereBins::Entry& e) {

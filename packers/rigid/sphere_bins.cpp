@@ -2,20 +2,14 @@
 
 namespace packbed::rigid {
 
-void SphereBins::rebuild(const Vec3& lo, const Vec3& hi, double cell, double max_cells,
+void SphereBins::rebuild(const Vec3& lo, const Vec3& hi, double cell, std::size_t spheres,
                          const std::vector<std::int32_t>& resting, const std::vector<Vec3>& x,
                          const std::vector<double>& r) {
   lo_ = lo;
   cell_ = cell;
-  double count[3];
-  for (int k = 0; k < 3; ++k) count[k] = std::max(1.0, std::ceil((hi[k] - lo[k]) / cell_));
-  // A sphere flown far away widens the cells instead of allocating an enormous grid.
-  while (count[0] * count[1] * count[2] > max_cells) {
-    const int k = static_cast<int>(std::max_element(count, count + 3) - count);
-    count[k] = std::max(1.0, std::ceil(count[k] / 2));
-  }
+  const std::array<int, 3> count = capped_cell_counts(hi - lo, cell_, spheres, true);
   for (int k = 0; k < 3; ++k) {
-    dims_[k] = static_cast<int>(count[k]);
+    dims_[k] = count[k];
     cell_ = std::max(cell_, (hi[k] - lo[k]) / dims_[k]);
   }
   fill(resting, x, r, resting_start_, resting_);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/vec.hpp"
+#include "geometry/cell_grid.hpp"
 
 namespace packbed::rigid {
 
@@ -22,9 +23,10 @@ class SphereBins {
     std::int32_t id;
   };
 
-  // New box around `lo`..`hi` (cells of edge `cell`, at most max_cells of them) with the given
+  // New box around `lo`..`hi` (cells of edge `cell`, capped for `spheres` spheres:
+  // geometry/cell_grid.hpp capped_cell_counts) with the given
   // resting spheres; empties the moving list.
-  void rebuild(const Vec3& lo, const Vec3& hi, double cell, double max_cells, const std::vector<std::int32_t>& resting,
+  void rebuild(const Vec3& lo, const Vec3& hi, double cell, std::size_t spheres, const std::vector<std::int32_t>& resting,
                const std::vector<Vec3>& x, const std::vector<double>& r);
 
   void set_moving(const std::vector<std::int32_t>& moving, const std::vector<Vec3>& x, const std::vector<double>& r) {
