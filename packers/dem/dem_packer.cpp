@@ -95,7 +95,7 @@ struct PourState {
   int resumes = 0;
 };
 
-constexpr const char* kCheckpointTag = "packbed dem checkpoint v2";
+constexpr const char* kCheckpointTag = "packbed dem checkpoint v3";
 
 // Identifies the pool and the physics a checkpoint belongs to: FNV-1a over the radii, seed and time step.
 std::uint64_t pool_fingerprint(const Scene& scene, const std::vector<double>& radii, double dt) {
@@ -127,7 +127,6 @@ void write_checkpoint(const std::string& path, std::uint64_t fingerprint, const 
     out.value(pour.insertion_done);
     out.value(pour.hold_start);
     out.value(pour.still_start);
-    out.value(static_cast<std::int64_t>(pour.still_reference.cols()));
     out.columns(pour.still_reference, pour.still_reference.cols());
     out.value(pour.slab.z_min);
     out.value(pour.slab.z_max);
@@ -161,8 +160,8 @@ void read_checkpoint(const std::string& path, std::uint64_t fingerprint, Stepper
   pour.insertion_done = in.value<bool>();
   pour.hold_start = in.value<double>();
   pour.still_start = in.value<double>();
-  pour.still_reference.resize(3, static_cast<Eigen::Index>(in.value<std::int64_t>()));
-  in.columns(pour.still_reference);
+  pour.still_reference.resize(3, stepper.size());  // the window holds every sphere, or none yet
+  pour.still_reference.conservativeResize(3, in.columns(pour.still_reference));
   pour.slab.z_min = in.value<double>();
   pour.slab.z_max = in.value<double>();
   pour.warnings.resize(static_cast<std::size_t>(in.value<std::uint64_t>()));
@@ -180,10 +179,8 @@ class CheckpointClock {
  public:
   explicit CheckpointClock(const DemCheckpoints& c) : c_(c), last_(std::chrono::steady_clock::now()) {}
   bool due(std::int64_t step) {
-    if (c_.path.empty() || c_.every_s <= 0 || step % 1000 != 0) return false;
-    const auto now = std::chrono::steady_clock::now();
-    if (std::chrono::duration<double>(now - last_).count() < c_.every_s) return false;
-    last_ = now;
+    if (c_.path.empty() || c_.every_s <= 0 || step % 1000 != 0 || seconds_since(last_) < c_.every_s) return false;
+    last_ = std::chrono::steady_clock::now();
     return true;
   }
 
