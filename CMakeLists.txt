@@ -10,6 +10,10 @@ endif()
 
 option(PACKBED_BUILD_TESTS "Build the Catch2 test suites" ON)
 option(PACKBED_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# A fresh build spends most of its time parsing the same heavy headers (CLI11, nlohmann-json, Eigen,
+# CGAL) once per source file; unity builds compile each library as a few merged translation units,
+# which halves the time of the quick start. OFF gives faster rebuilds while editing one file.
+option(PACKBED_UNITY_BUILD "Compile the libraries and the binary as unity translation units" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
@@ -23,6 +27,8 @@ find_package(CGAL REQUIRED)
 add_library(packbed_warnings INTERFACE)
 target_compile_options(packbed_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+set(CMAKE_UNITY_BUILD ${PACKBED_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(porosity)
@@ -32,6 +38,7 @@ add_subdirectory(packers/drop)
 add_subdirectory(packers/dem)
 add_subdirectory(packers/rigid)
 add_subdirectory(app)
+set(CMAKE_UNITY_BUILD OFF)  # the test suites and benchmarks: one object per file
 
 if(PACKBED_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

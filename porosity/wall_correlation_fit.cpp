@@ -1,5 +1,7 @@
 #include "porosity/wall_correlation_fit.hpp"
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -26,16 +28,20 @@ Vector3 gradient(const WallFitParameters& p, double N) {
   return {1.0, e, -p.A * N * e};
 }
 
-Eigen::MatrixXd jacobian(const WallFitParameters& p, const std::vector<double>& x) {
-  Eigen::MatrixXd J(static_cast<Eigen::Index>(x.size()), 3);
-  for (std::size_t i = 0; i < x.size(); ++i) J.row(static_cast<Eigen::Index>(i)) = gradient(p, x[i]).transpose();
-  return J;
-}
-
-Eigen::VectorXd residuals(const WallFitParameters& p, const std::vector<double>& x, const std::vector<double>& y) {
-  Eigen::VectorXd r(static_cast<Eigen::Index>(x.size()));
-  for (std::size_t i = 0; i < x.size(); ++i) r(static_cast<Eigen::Index>(i)) = y[i] - wall_correlation(p, x[i]);
-  return r;
+// The Gauss–Newton normal equations at p: J^T J and J^T r, summed point by point (3 x 3, so no
+// dynamic-size matrix is needed).
+struct NormalEquations {
+  Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+  Vector3 Jtr = Vector3::Zero();
+};
+NormalEquations normal_equations(const WallFitParameters& p, const std::vector<double>& x, const std::vector<double>& y) {
+  NormalEquations n;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Vector3 g = gradient(p, x[i]);
+    n.JtJ += g * g.transpose();
+    n.Jtr += g * (y[i] - wall_correlation(p, x[i]));
+  }
+  return n;
 }
 
 // For a fixed B the model is linear in eps_inf and A: the best pair by least squares, over a log grid
@@ -44,13 +50,22 @@ Eigen::VectorXd residuals(const WallFitParameters& p, const std::vector<double>&
 WallFitParameters profile_start(const std::vector<double>& x, const std::vector<double>& y) {
   WallFitParameters best;
   double best_ssr = INFINITY;
-  const Eigen::Map<const Eigen::VectorXd> Y(y.data(), static_cast<Eigen::Index>(y.size()));
+  const double n = static_cast<double>(x.size());
   for (int k = 0; k <= 240; ++k) {
     const double B = 1e-3 * std::pow(10.0, k / 60.0);  // 1e-3 .. 10
-    Eigen::MatrixXd X(static_cast<Eigen::Index>(x.size()), 2);
-    for (std::size_t i = 0; i < x.size(); ++i) X.row(static_cast<Eigen::Index>(i)) << 1.0, std::exp(-B * x[i]);
-    const Eigen::Vector2d c = X.colPivHouseholderQr().solve(Y);
-    const WallFitParameters p{c(0), c(1), B};
+    // Straight-line regression of y on e = exp(-B x), in centred form (well conditioned even when
+    // e hardly varies).
+    double e_mean = 0, y_mean = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) e_mean += std::exp(-B * x[i]), y_mean += y[i];
+    e_mean /= n, y_mean /= n;
+    double see = 0, sey = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double de = std::exp(-B * x[i]) - e_mean;
+      see += de * de, sey += de * (y[i] - y_mean);
+    }
+    if (!(see > 0)) continue;
+    const double A = sey / see;
+    const WallFitParameters p{y_mean - A * e_mean, A, B};
     const double ssr = sum_of_squares(p, x, y);
     if (ssr < best_ssr) best_ssr = ssr, best = p;
   }
@@ -63,9 +78,9 @@ WallFitParameters levenberg_marquardt(WallFitParameters p, const std::vector<dou
                                       int& iterations) {
   double lambda = 1e-3, ssr = sum_of_squares(p, x, y);
   for (iterations = 0; iterations < 500; ++iterations) {
-    const Eigen::MatrixXd J = jacobian(p, x);
-    const Eigen::Matrix3d H = J.transpose() * J;
-    const Vector3 g = J.transpose() * residuals(p, x, y);
+    const NormalEquations normal = normal_equations(p, x, y);
+    const Eigen::Matrix3d& H = normal.JtJ;
+    const Vector3& g = normal.Jtr;
     bool stepped = false;
     while (lambda < 1e12 && !stepped) {
       Eigen::Matrix3d A = H;
@@ -137,8 +152,7 @@ WallFit fit_wall_correlation(const WallFitSelection& points) {
     return fit;
   }
   fit.value = levenberg_marquardt(profile_start(x, y), x, y, fit.iterations);
-  const Eigen::MatrixXd J = jacobian(fit.value, x);
-  const Eigen::FullPivLU<Eigen::Matrix3d> lu(J.transpose() * J);
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(normal_equations(fit.value, x, y).JtJ);
   if (!lu.isInvertible()) {
     fit.error = "the curve is flat over the usable designs (A exp(-B N) vanishes): B is not determined";
     return fit;

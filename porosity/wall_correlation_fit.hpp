@@ -3,7 +3,7 @@
 // over the designs with inserts, D'/d <= 8, ordered beds left out (their porosity drops far below any
 // smooth curve). Non-linear least squares on the three parameters; standard errors from the Jacobian
 // at the optimum, s^2 (J^T J)^-1 with s^2 = SSR / (n - 3).
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>

@@ -12,6 +12,16 @@
 #include "packers/drop/contact_cone.hpp"
 
 namespace packbed::drop {
+
+// The local shape of a touched obstacle, as the motion of the centre sees it (outside the anonymous
+// namespace: Contact, declared in the header, holds one).
+enum class Shape {
+  pivot,     // a point the centre keeps a fixed distance from: a sphere centre, a rim/edge/corner
+  plane,     // a vertical flat face (plate side)
+  cylinder,  // a vertical cylindrical face (tube, outer wall) or a plate's vertical edge line
+  flat,      // a face whose normal is up (the floor, a thick wall's top): supports on its own
+};
+
 namespace {
 
 bool trace_on() {
@@ -21,13 +31,6 @@ bool trace_on() {
 
 const Vec3 kUp = Vec3::UnitZ();
 
-// The local shape of a touched obstacle, as the motion of the centre sees it.
-enum class Shape {
-  pivot,     // a point the centre keeps a fixed distance from: a sphere centre, a rim/edge/corner
-  plane,     // a vertical flat face (plate side)
-  cylinder,  // a vertical cylindrical face (tube, outer wall) or a plate's vertical edge line
-  flat,      // a face whose normal is up (the floor, a thick wall's top): supports on its own
-};
 
 // Whether a touched point with an upward normal lies inside a flat face (floor, the top of a thick
 // tube or plate) rather than on a rim or edge, where the sphere would roll off.

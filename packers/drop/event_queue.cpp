@@ -12,15 +12,13 @@ bool earlier(const Event& a, const Event& b) {
   return a.obstacle < b.obstacle;
 }
 
-namespace {
-// Boost heaps are max-heaps under their comparator: "less" must mean "later".
-struct Later {
-  bool operator()(const Event& a, const Event& b) const { return earlier(b, a); }
-};
-using Heap = boost::heap::d_ary_heap<Event, boost::heap::arity<4>, boost::heap::compare<Later>>;
-}  // namespace
-
 struct EventQueue::Impl {
+  // Boost heaps are max-heaps under their comparator: "less" must mean "later".
+  struct Later {
+    bool operator()(const Event& a, const Event& b) const { return earlier(b, a); }
+  };
+  using Heap = boost::heap::d_ary_heap<Event, boost::heap::arity<4>, boost::heap::compare<Later>>;
+
   bool reference = false;
   Heap heap;
   std::vector<Event> sorted;  // reference: kept sorted latest-first, so the earliest is at the back
