@@ -7,6 +7,7 @@
 
 #include "core/input_error.hpp"
 #include "core/rng.hpp"
+#include "geometry/scene_plan.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/drop/deposition.hpp"
 #include "packers/drop/entry_sampler.hpp"
@@ -21,21 +22,16 @@ DropResult pack(const Scene& scene, const std::vector<double>& radii, const Prog
   DropStats& stats = result.stats;
   WallSet walls = build_walls(scene);
   const double R = walls.radius;
-  double r_max = 0, volume = 0;
-  for (double r : radii) {
-    r_max = std::max(r_max, r);
-    volume += 4.0 / 3.0 * M_PI * r * r * r;
-  }
+  double r_max = 0;
+  for (double r : radii) r_max = std::max(r_max, r);
   if (radii.empty()) {
     result.packing.centres.resize(3, 0);
     result.packing.radii.resize(0);
     return result;
   }
-  // Grid height: the expected bed (loose packing 0.5, the walls' share of the area ignored) or the
-  // fill height, whichever the run will reach.
-  double z_extent = volume / (0.5 * M_PI * R * R) + 4 * r_max;
-  if (scene.amount.fill_height) z_extent = std::min(z_extent, *scene.amount.fill_height + 8 * r_max);
-  z_extent = std::max(z_extent, 8 * r_max);
+  // Grid height: the scene plan's expected bed (an upper estimate; spheres above it share the top
+  // layer of cells, which costs time, never correctness) and two diameters for the surface.
+  const double z_extent = std::max(plan_scene(scene).expected_bed_height + 4 * r_max, 8 * r_max);
 
   Deposition bed(walls, r_max, z_extent, scene.drop, reference_queue);
   EntrySampler entries(bed, R);
