@@ -9,6 +9,7 @@
 #include "app/progress_bar.hpp"
 #include "core/input_error.hpp"
 #include "core/packing_io.hpp"
+#include "core/wall_clock.hpp"
 
 namespace packbed {
 
@@ -38,7 +39,7 @@ void add_analyse_command(CLI::App& app) {
     AnalysisOptions stages;
     stages.progress = make_progress_bar("analyse", 1);
     run.analysis = analyse(run.packing, run.scene, stages);
-    run.analyse_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run.analyse_s = seconds_since(start);
     if (options->strict && run.analysis.faults.any()) {
       std::string reasons;
       for (const std::string& m : run.analysis.faults.messages(run.analysis.spheres)) reasons += (reasons.empty() ? "" : "; ") + m;

@@ -22,6 +22,7 @@
 #include "core/output_dir.hpp"
 #include "core/packing_io.hpp"
 #include "core/size_distribution.hpp"
+#include "core/wall_clock.hpp"
 #include "packers/dem/liggghts_deck.hpp"
 
 namespace packbed {
@@ -62,7 +63,7 @@ PackRun run_liggghts(const Scene& scene, const fs::path& deck_dir) {
   const std::string command = "cd '" + deck_dir.string() + "' && liggghts -echo none -log log.liggghts -in in.packbed "
                               "> liggghts.out 2>&1";
   const int status = std::system(command.c_str());
-  run.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.pack_s = seconds_since(start);
   if (status != 0 || !fs::exists(deck_dir / "packing.dump"))
     throw LiggghtsFailed("failed: liggghts " +
                          (status != 0 ? "exited with status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1)
@@ -72,7 +73,7 @@ PackRun run_liggghts(const Scene& scene, const fs::path& deck_dir) {
   run.method_report = {{"deck", "in.packbed"}, {"program", "liggghts"}};
   const auto analyse_start = std::chrono::steady_clock::now();
   run.analysis = analyse(run.packing, scene);
-  run.analyse_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - analyse_start).count();
+  run.analyse_s = seconds_since(analyse_start);
   return run;
 }
 

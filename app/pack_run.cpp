@@ -13,6 +13,7 @@
 #include "core/packing_io.hpp"
 #include "core/scene_echo.hpp"
 #include "core/size_distribution.hpp"
+#include "core/wall_clock.hpp"
 #include "geometry/scene_plan.hpp"
 #include "packers/dem/dem_packer.hpp"
 #include "packers/drop/drop_packer.hpp"
@@ -22,10 +23,6 @@
 
 namespace packbed {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 nlohmann::json drop_json(const DropStats& s) {
   return {{"placed", s.placed},

@@ -14,6 +14,7 @@
 #include "core/rng.hpp"
 #include "core/stop_request.hpp"
 #include "core/scene_resolve.hpp"
+#include "core/wall_clock.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/dem/contact_material.hpp"
 #include "packers/pour/insertion.hpp"
@@ -28,10 +29,6 @@ using dem::Stepper;
 constexpr int kAttempts = 1000;
 
 std::string fmt(double v) { return number_text(v, 4); }
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 void check_inputs(const Scene& scene, const std::vector<double>& radii, int threads) {
   const DemParameters& d = scene.dem;

@@ -7,6 +7,7 @@
 
 #include "core/input_error.hpp"
 #include "core/rng.hpp"
+#include "core/wall_clock.hpp"
 #include "geometry/scene_plan.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/drop/deposition.hpp"
@@ -76,7 +77,7 @@ DropResult pack(const Scene& scene, const std::vector<double>& radii, const Prog
     result.packing.centres.col(k) = bed.centres()[static_cast<std::size_t>(k)];
     result.packing.radii[k] = bed.radii()[static_cast<std::size_t>(k)];
   }
-  stats.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stats.pack_s = seconds_since(t0);
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include "core/input_error.hpp"
 #include "core/number_text.hpp"
 #include "core/rng.hpp"
+#include "core/wall_clock.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/pour/insertion.hpp"
 #include "packers/rigid/rigid_world.hpp"
@@ -201,7 +202,7 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
                           std::to_string(world.awake_count()) + " spheres still awake, largest speed " +
                           fmt(world.max_speed()) + " m/s)");
   collect(world, result);
-  st.pack_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_clock_start).count();
+  st.pack_s = seconds_since(wall_clock_start);
   if (progress) progress(std::llround(prm.max_time * 1e6), std::llround(prm.max_time * 1e6));
   return result;
 }
