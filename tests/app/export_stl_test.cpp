@@ -17,7 +17,7 @@ using packbed::testing::slurp;
 
 namespace {
 
-const std::string small_scene = std::string(PACKBED_SOURCE_DIR) + "/data/scenes/small_b.toml";
+const std::string& small_scene = packbed::testing::small_b_scene;
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 

@@ -20,7 +20,7 @@ using packbed::testing::slurp;
 namespace {
 
 const std::string source_dir = PACKBED_SOURCE_DIR;
-const std::string small_b = source_dir + "/data/scenes/small_b.toml";
+const std::string& small_b = packbed::testing::small_b_scene;
 constexpr int kSecondsPerCase = 20;  // a case that takes longer counts as a hang
 
 struct Outcome {

@@ -15,7 +15,7 @@ using packbed::testing::slurp;
 
 namespace {
 
-const std::string small_b = std::string(PACKBED_SOURCE_DIR) + "/data/scenes/small_b.toml";
+const std::string& small_b = packbed::testing::small_b_scene;
 
 fs::path fresh(const std::string& name) {
   const fs::path p = scratch_dir() / name;

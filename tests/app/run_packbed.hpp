@@ -25,6 +25,9 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// data/scenes/small_b.toml: the small system-b scene most end-to-end tests pack.
+inline const std::string small_b_scene = std::string(PACKBED_SOURCE_DIR) + "/data/scenes/small_b.toml";
+
 // A 700-sphere monodisperse scene in a 25 mm cylinder, written to the scratch folder as NAME.toml:
 // small enough for end-to-end runs of about a second. `extra` is appended (more TOML tables).
 inline std::string tiny_scene_file(const std::string& name, const std::string& extra = "") {

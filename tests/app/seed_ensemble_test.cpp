@@ -15,7 +15,7 @@ using packbed::testing::slurp;
 
 namespace {
 
-const std::string small_scene = std::string(PACKBED_SOURCE_DIR) + "/data/scenes/small_b.toml";
+const std::string& small_scene = packbed::testing::small_b_scene;
 
 nlohmann::json repeat_into(const std::string& name, const std::string& extra) {
   const fs::path dir = scratch_dir() / name;

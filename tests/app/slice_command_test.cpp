@@ -14,7 +14,7 @@ using packbed::testing::slurp;
 
 namespace {
 
-const std::string small_scene = std::string(PACKBED_SOURCE_DIR) + "/data/scenes/small_b.toml";
+const std::string& small_scene = packbed::testing::small_b_scene;
 
 // small_b packed by drop once for the whole file.
 const fs::path& packed_run() {

@@ -99,7 +99,7 @@ TEST_CASE("calibration accepts a bracket end and reports the closest run when ou
 }
 
 TEST_CASE("packbed calibrate: bad options are input errors before any DEM run", "[regression]") {
-  const std::string base = "calibrate --scene '" + std::string(PACKBED_SOURCE_DIR) + "/data/scenes/small_b.toml' ";
+  const std::string base = "calibrate --scene '" + packbed::testing::small_b_scene + "' ";
   const auto p = run_packbed(base + "--target-porosity 0.4 --param restitution");
   CHECK(p.code == 2);
   CHECK(p.err.find("--param") != std::string::npos);
