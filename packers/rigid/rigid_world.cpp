@@ -206,8 +206,8 @@ void World::for_awake_in_parallel(F&& f, std::vector<T>& out) const {
 
 void World::find_contacts() {
   const double dt = settings_.dt;
-  // b >= 0 a sphere (wb its inverse mass, 0 asleep), else a wall.
-  auto make_contact = [&](int a, int b, const Vec3& n, double gap, double wb, double mu, double e) {
+  // b >= 0 a sphere, else a wall.
+  auto make_contact = [&](int a, int b, const Vec3& n, double gap, double mu, double e) {
     Contact c;
     c.a = a;
     c.b = b;
@@ -215,13 +215,6 @@ void World::find_contacts() {
     c.gap = gap;
     c.lever_a = b >= 0 ? r_[a] + 0.5 * gap : r_[a];
     c.lever_b = b >= 0 ? r_[b] + 0.5 * gap : 0.0;
-    c.inv_mass_a = inv_mass_[a];
-    c.inv_mass_b = wb;
-    c.spin_a = c.inv_mass_a * c.lever_a / (0.4 * r_[a] * r_[a]);
-    c.spin_b = b >= 0 ? wb * c.lever_b / (0.4 * r_[b] * r_[b]) : 0.0;
-    c.mass_n = 1.0 / (c.inv_mass_a + wb);
-    c.mass_t = 1.0 / (tangential_compliance(c.inv_mass_a, c.lever_a, r_[a]) +
-                      (b >= 0 ? tangential_compliance(wb, c.lever_b, r_[b]) : 0.0));
     c.mu = mu;
     const double approach = sphere_contact_velocity(c).dot(n);
     // An impact that closes the gap within the step bounces with -e u_n; anything slower may close
@@ -240,8 +233,7 @@ void World::find_contacts() {
       if (gap >= (speed_a + speed_b) * dt + kSlopRel * std::min(r_[a], r_[b])) return;
       // Coincident centres (never in a pour): separate along +z.
       const Vec3 n = dist > 0 ? Vec3((x_[a] - x_[b]) / dist) : Vec3(0, 0, 1);
-      out.push_back(make_contact(a, b, n, gap, awake_[b] ? inv_mass_[b] : 0.0, settings_.friction_pp,
-                                 settings_.restitution_pp));
+      out.push_back(make_contact(a, b, n, gap, settings_.friction_pp, settings_.restitution_pp));
     });
     const double wall_reach = r_[a] + speed_a * dt + kSlopRel * r_[a];
     for (std::size_t k = 0; k < walls_.walls.size(); ++k) {
@@ -250,7 +242,7 @@ void World::find_contacts() {
       const WallPoint wp = closest_point(wall, x_[a]);
       const double gap = wp.distance - r_[a];
       if (gap >= speed_a * dt + kSlopRel * r_[a]) continue;
-      out.push_back(make_contact(a, -1 - static_cast<int>(k), wp.normal, gap, 0.0, settings_.friction_pw,
+      out.push_back(make_contact(a, -1 - static_cast<int>(k), wp.normal, gap, settings_.friction_pw,
                                  settings_.restitution_pw));
     }
   };
@@ -294,8 +286,8 @@ void World::warm_start() {
 // a sphere's contacts back to back would make each update wait for the one before. The order
 // depends on the contacts alone, so the packing is the same for any thread count.
 void World::load_solver() {
-  std::vector<double> xs;
-  xs.reserve(contacts_.size());
+  std::vector<double>& xs = scratch_.contact_x;
+  xs.clear();
   for (const Contact& c : contacts_) xs.push_back(x_[c.a].x());
   double splits[kGroups - 1];
   for (int g = 1; g < kGroups; ++g) {
@@ -310,12 +302,14 @@ void World::load_solver() {
   auto slab = [&](std::int32_t i) {
     return static_cast<int>(std::upper_bound(splits, splits + kGroups - 1, x_[i].x()) - splits);
   };
-  std::vector<std::int32_t> per_slab(kGroups + 1, 0);
+  std::vector<std::int32_t>& per_slab = scratch_.slab_start;
+  per_slab.assign(kGroups + 1, 0);
   for (std::int32_t i : awake_ids_) ++per_slab[slab(i) + 1];
   std::partial_sum(per_slab.begin(), per_slab.end(), per_slab.begin());
   const std::int32_t static_slot = static_cast<std::int32_t>(awake_ids_.size());
   solver_.set_bodies(static_slot);
-  std::vector<std::int32_t> by_slot(static_slot);
+  std::vector<std::int32_t>& by_slot = scratch_.sphere_of_slot;
+  by_slot.resize(static_cast<std::size_t>(static_slot));
   for (const SphereBins::Entry& e : bins_.moving()) {
     if (!awake_[e.id]) continue;
     const std::int32_t slot = per_slab[slab(e.id)]++;
@@ -326,7 +320,8 @@ void World::load_solver() {
   // Each awake sphere's run of contacts (the list is grouped by a), and each contact's group and
   // rank in its run.
   for (std::int32_t i : awake_ids_) contact_begin_[i] = contact_end_[i] = 0;
-  std::vector<int> key(contacts_.size());
+  std::vector<int>& key = scratch_.key;
+  key.resize(contacts_.size());
   int max_rank = 0;
   for (std::size_t k = 0, run = 0; k < contacts_.size(); ++k) {
     const Contact& c = contacts_[k];
@@ -335,10 +330,11 @@ void World::load_solver() {
     contact_end_[c.a] = static_cast<std::int32_t>(k + 1);
     max_rank = std::max(max_rank, static_cast<int>(run));
     const int ga = slab(c.a);
-    key[k] = (c.inv_mass_b > 0 && slab(c.b) != ga ? kGroups : ga) * 1024 + static_cast<int>(std::min<std::size_t>(run, 1023));
+    key[k] = (contact_inverse_mass(c.b) > 0 && slab(c.b) != ga ? kGroups : ga) * 1024 + static_cast<int>(std::min<std::size_t>(run, 1023));
   }
   const int ranks = std::min(max_rank + 1, 1024);
-  std::vector<std::int32_t> start((kGroups + 1) * ranks + 1, 0);
+  std::vector<std::int32_t>& start = scratch_.key_start;
+  start.assign(static_cast<std::size_t>((kGroups + 1) * ranks + 1), 0);
   for (int& k : key) {
     k = (k / 1024) * ranks + (k % 1024);
     ++start[k + 1];
@@ -353,18 +349,20 @@ void World::load_solver() {
   rows.resize(contacts_.size());
   for (std::size_t p = 0; p < contacts_.size(); ++p) {
     const Contact& c = contacts_[order_[p]];
+    const double wa = inv_mass_[c.a], wb = contact_inverse_mass(c.b);
     SolverContact& row = rows[p];
     row.a = solver_slot_[c.a];
-    row.b = c.inv_mass_b > 0 ? solver_slot_[c.b] : static_slot;
+    row.b = wb > 0 ? solver_slot_[c.b] : static_slot;
     row.n = c.n;
     row.lever_a = c.lever_a;
     row.lever_b = c.lever_b;
-    row.spin_a = c.spin_a;
-    row.spin_b = c.spin_b;
-    row.inv_mass_a = c.inv_mass_a;
-    row.inv_mass_b = c.inv_mass_b;
-    row.mass_n = c.mass_n;
-    row.mass_t = c.mass_t;
+    row.spin_a = wa * c.lever_a / (0.4 * r_[c.a] * r_[c.a]);
+    row.spin_b = c.b >= 0 ? wb * c.lever_b / (0.4 * r_[c.b] * r_[c.b]) : 0.0;
+    row.inv_mass_a = wa;
+    row.inv_mass_b = wb;
+    row.mass_n = 1.0 / (wa + wb);
+    row.mass_t = 1.0 / (tangential_compliance(wa, c.lever_a, r_[c.a]) +
+                        (c.b >= 0 ? tangential_compliance(wb, c.lever_b, r_[c.b]) : 0.0));
     row.mu = c.mu;
     row.target = c.target;
     row.lambda_n = c.lambda_n;

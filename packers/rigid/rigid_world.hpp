@@ -104,15 +104,13 @@ class World {
   double max_overlap_rel() const;
 
  private:
+  // A contact as the world sees it; the solver's row (effective masses, spins) is made from it in
+  // load_solver.
   struct Contact {
     Vec3 n = Vec3::Zero();    // from b to a
     // Lever arms from the centres to the contact point, l_a + l_b = |x_a - x_b| (the point halfway
     // across the gap), so a pair's impulses conserve angular momentum exactly.
     double lever_a = 0.0, lever_b = 0.0;
-    double inv_mass_a = 0.0, inv_mass_b = 0.0;  // 0 for an obstacle (a wall, a sleeping sphere)
-    double spin_a = 0.0, spin_b = 0.0;  // spin change per unit of n x impulse: w l / (0.4 r²)
-    double mass_n = 0.0;    // 1 / (w_a + w_b): normal effective mass
-    double mass_t = 0.0;    // tangential effective mass, the spheres' rolling included
     double mu = 0.0;
     double target = 0.0;    // normal velocity the solve aims at (at least)
     double lambda_n = 0.0;  // accumulated impulses this step
@@ -122,6 +120,8 @@ class World {
     bool impact = false;    // bounces this step (target from the restitution)
     double gap = 0.0;       // at the start of the step
   };
+  // The inverse mass b brings to a contact: 0 for a wall or a sleeping sphere (an obstacle).
+  double contact_inverse_mass(std::int32_t b) const { return b >= 0 && awake_[b] ? inv_mass_[b] : 0.0; }
 
   void refresh_bins();
   void rebuild_moving();
@@ -176,6 +176,14 @@ class World {
   std::vector<std::int32_t> order_, group_start_;  // solver row p is contacts_[order_[p]]
   std::vector<std::int32_t> solver_slot_;  // per sphere, while awake
   std::vector<std::int32_t> contact_begin_, contact_end_;  // per awake sphere: its run in contacts_
+  // load_solver's working space, kept between steps so that a step allocates nothing.
+  struct SolverOrderScratch {
+    std::vector<double> contact_x;            // x of each contact's sphere a, for the slab cuts
+    std::vector<std::int32_t> slab_start;     // first slot of each slab
+    std::vector<std::int32_t> sphere_of_slot;
+    std::vector<int> key;                     // per contact: group and rank in its sphere's run
+    std::vector<std::int32_t> key_start;      // first row of each key
+  } scratch_;
   std::vector<char> supported_;
   WorldCounters counters_;
 };
