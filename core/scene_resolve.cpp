@@ -189,9 +189,12 @@ void resolve_amount(Scene& s) {
   }
 }
 
-void resolve_dem(Scene& s) {
-  DemParameters& d = s.dem;
-  const double d_min = min_diameter(s.sizes);
+}  // namespace
+
+void check_dem_parameters(const Scene& s) {
+  const DemParameters& d = s.dem;
+  validate_contact("contact.particle_particle", s.particle_particle);
+  validate_contact("contact.particle_wall", s.particle_wall);
   require_non_negative("dem.dt", d.dt, " s");
   require_positive("dem.rayleigh_fraction", d.rayleigh_fraction, "");
   require_positive("dem.insertion_rate", d.insertion_rate, " 1/s");
@@ -206,15 +209,23 @@ void resolve_dem(Scene& s) {
   require_non_negative("dem.insertion_z_max", d.insertion_z_max);
   if (!(d.stiffness_scale > 0 && d.stiffness_scale <= 1))
     throw InputError("dem.stiffness_scale", "must be in (0, 1] (got " + num(d.stiffness_scale) + ")");
+  if (!(d.settle_displacement_fraction >= 0 && d.settle_displacement_fraction < 1))
+    throw InputError("dem.settle_displacement_fraction",
+                     "must be in [0, 1) (got " + num(d.settle_displacement_fraction) + "; 0 = off)");
+}
+
+namespace {
+
+void resolve_dem(Scene& s) {
+  DemParameters& d = s.dem;
+  const double d_min = min_diameter(s.sizes);
+  check_dem_parameters(s);
   if (d.stiffness_scale < 1)
     s.warnings.push_back({"dem.stiffness_scale = " + num(d.stiffness_scale) + ": dem softens every contact (Young's moduli x " +
                               num(d.stiffness_scale) + ", time step x " + num(1 / std::sqrt(d.stiffness_scale)) +
                               "); a shortcut, check it against a run without it",
                           {"dem"}});
 
-  if (!(d.settle_displacement_fraction >= 0 && d.settle_displacement_fraction < 1))
-    throw InputError("dem.settle_displacement_fraction",
-                     "must be in [0, 1) (got " + num(d.settle_displacement_fraction) + "; 0 = off)");
   if (d.settle_displacement_fraction > 0)
     s.warnings.push_back({"dem.settle_displacement_fraction = " + num(d.settle_displacement_fraction) +
                               ": dem also stops once no sphere moves " + num(d.settle_displacement_fraction) +

@@ -53,6 +53,11 @@ double dem_time_step(const DemParameters& dem, const Material& particle, double 
 // Steps longer than this fraction of the Rayleigh time under-resolve a contact (a warning).
 constexpr double kMaxRayleighFraction = 0.2;
 
+// The checks of the values the DEM packer reads (dem.*, both contact laws; each finite and in range),
+// InputError with the key: resolve runs them, and so does the DEM packer on the scene it is given (a
+// library caller may have edited a resolved scene), one rule for both.
+void check_dem_parameters(const Scene& scene);
+
 // Stage one of resolve(): everything except the particle count from a fill height (and the default
 // count), the DEM rain slab and the cell checks. Call resolve() (geometry/scene_plan.hpp) instead.
 Scene resolve_values(Scene raw);

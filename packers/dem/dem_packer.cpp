@@ -31,34 +31,23 @@ constexpr int kAttempts = 1000;
 std::string fmt(double v) { return number_text(v, 4); }
 
 void check_inputs(const Scene& scene, const std::vector<double>& radii, int threads) {
-  const DemParameters& d = scene.dem;
   if (radii.empty()) throw InputError("particles", "the DEM packer got an empty pool of radii");
   for (double r : radii)
     if (!(r > 0) || !std::isfinite(r)) throw InputError("particles", "radius " + fmt(r) + " m is not positive");
   if (threads < 1) throw InputError("threads", "must be at least 1");
-  if (!(d.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
-  if (d.dt < 0) throw InputError("dem.dt", "must be >= 0 (0 = from the Rayleigh time)");
-  if (d.dt == 0 && !(d.rayleigh_fraction > 0)) throw InputError("dem.rayleigh_fraction", "must be > 0");
-  if (d.pouring == DemParameters::Pouring::rain && !(d.insertion_rate > 0))
-    throw InputError("dem.insertion_rate", "must be > 0 for rain pouring");
-  if (!(d.max_time > 0)) throw InputError("dem.max_time", "must be > 0");
-  if (d.insertion_z_max != 0 && d.insertion_z_max <= d.insertion_z_min)
+  check_dem_parameters(scene);
+  // What resolve() fills in (the skin; the rain slab is pour::insertion_slab's check).
+  if (!(scene.dem.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
+  if (scene.dem.insertion_z_max != 0 && scene.dem.insertion_z_max <= scene.dem.insertion_z_min)
     throw InputError("dem.insertion_z_max", "must be above dem.insertion_z_min");
-  if (!(scene.particle_particle.restitution > 0 && scene.particle_particle.restitution <= 1))
-    throw InputError("contact.particle_particle.restitution", "must lie in (0, 1]");
-  if (!(scene.particle_wall.restitution > 0 && scene.particle_wall.restitution <= 1))
-    throw InputError("contact.particle_wall.restitution", "must lie in (0, 1]");
 }
 
-// dt from the scene (explicit, or a fraction of the Rayleigh time of the smallest sphere), with the
-// under-resolution warning.
+// dt from the scene (explicit, or a fraction of the Rayleigh time of the smallest sphere). A step
+// above kMaxRayleighFraction of the Rayleigh time is resolve()'s warning (the scene's, in the report).
 void choose_time_step(const Scene& scene, double r_min, DemStats& st) {
   const DemParameters& prm = scene.dem;
   st.rayleigh_time_s = rayleigh_time(dem_material(scene.particle_material, prm), r_min);
   st.dt_s = dem_time_step(prm, scene.particle_material, r_min);
-  if (st.dt_s > kMaxRayleighFraction * st.rayleigh_time_s)
-    st.warnings.push_back("dt = " + fmt(st.dt_s) + " s is " + fmt(st.dt_s / st.rayleigh_time_s) +
-                          " of the Rayleigh time (above " + fmt(kMaxRayleighFraction) + ": contacts may be under-resolved)");
 }
 
 dem::StepperSettings stepper_settings(const Scene& scene, double dt, double top_z, int threads) {

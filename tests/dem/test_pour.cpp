@@ -149,11 +149,21 @@ TEST_CASE("dem_pack rejects bad parameters with the key named", "[unit]") {
   scene.dem.max_time = 1e-4;
   const DemResult r = dem_pack(scene, radii, 1);
   CHECK(r.stats.dt_s == scene.dem.dt);
-  scene.dem.dt = 1e-5;  // above 0.2 t_R for 2 mm glass
-  const DemResult big = dem_pack(scene, radii, 1);
-  bool warned = false;
-  for (const auto& w : big.stats.warnings) warned = warned || w.find("Rayleigh") != std::string::npos;
-  CHECK(warned);
+  scene.dem.dt = -1;
+  CHECK_THROWS_AS(dem_pack(scene, radii, 1), InputError);  // resolve's check, run again by the packer
+}
+
+TEST_CASE("a DEM step above 0.2 Rayleigh times is warned about once, by resolve", "[unit]") {
+  const Scene scene = small_pour_scene(DemParameters::Pouring::rain, 10, [](Scene& s) {
+    s.dem.dt = 1e-5;  // above 0.2 t_R for 2 mm glass
+    s.dem.max_time = 1e-4;
+  });
+  auto mentions_rayleigh = [](const std::string& w) { return w.find("Rayleigh") != std::string::npos; };
+  int warned = 0;
+  for (const Note& w : scene.warnings) warned += mentions_rayleigh(w.text);
+  CHECK(warned == 1);
+  const DemResult r = dem_pack(scene, std::vector<double>(10, 1e-3), 1);
+  for (const std::string& w : r.stats.warnings) CHECK_FALSE(mentions_rayleigh(w));
 }
 
 TEST_CASE("dem_pack takes its rain slab and skin from the resolved scene only", "[unit]") {
