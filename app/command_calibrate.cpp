@@ -1,5 +1,5 @@
-// `packbed calibrate`: the paper's calibration — DEM pours of one scene, varying one parameter until
-// the bulk porosity hits a target. Parse -> load scene -> root search (app/calibration.hpp) -> print.
+// `packbed calibrate`: the paper's calibration — pours of one scene (dem, as the paper, or rigid),
+// varying one parameter until the bulk porosity hits a target. Parse -> load scene -> root search (app/calibration.hpp) -> print.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -10,6 +10,7 @@
 #include "app/pack_run.hpp"
 #include "app/progress_bar.hpp"
 #include "core/input_error.hpp"
+#include "core/joined.hpp"
 #include "core/output_dir.hpp"
 #include "core/scene_echo.hpp"
 
@@ -19,9 +20,16 @@ namespace {
 struct CalibrateOptions {
   SceneOptions scene;
   double target = 0.0, tolerance = 0.002;
-  std::string param, bracket = "0.05,0.6", out;
+  std::string param, bracket = "0.05,0.6", out, method = "dem";
   int max_runs = 8, threads = 0;
 };
+
+std::vector<std::string> friction_methods() {
+  std::vector<std::string> names;
+  for (const PackingMethod& m : packing_methods())
+    if (m.models_friction) names.push_back(m.name);
+  return names;
+}
 
 std::pair<double, double> parse_bracket(const std::string& text) {
   const std::size_t comma = text.find(',');
@@ -49,10 +57,13 @@ void run_calibrate(const CalibrateOptions& o) {
   if (!(o.target > 0 && o.target < 1)) throw InputError("--target-porosity", "must lie in (0, 1)");
   if (!(o.tolerance > 0)) throw InputError("--tolerance", "must be positive");
   if (o.max_runs < 2) throw InputError("--max-runs", "must be at least 2 (the two bracket ends)");
+  if (!packing_method(o.method).models_friction)
+    throw InputError("--method", o.method + " does not model friction (its bed is the same at any friction); use one of: " +
+                                     joined(friction_methods()));
   const auto [lo, hi] = parse_bracket(o.bracket);
   const Scene base = load_scene(o.scene);
   if (!o.out.empty()) check_output_dir(o.out, "calibrate");
-  print_scene_notes(base, "dem");
+  print_scene_notes(base, o.method);
 
   CalibrationSearch search;
   search.target = o.target;
@@ -61,8 +72,8 @@ void run_calibrate(const CalibrateOptions& o) {
   search.tolerance = o.tolerance;
   search.max_evaluations = o.max_runs;
   search.parameter_name = "particle-particle friction";
-  std::printf("calibrating particle-particle friction of scene %s (seed %llu) to porosity %.4f ± %.4f by DEM\n",
-              base.name.c_str(), static_cast<unsigned long long>(base.seed), o.target, o.tolerance);
+  std::printf("calibrating particle-particle friction of scene %s (seed %llu) to porosity %.4f ± %.4f by %s\n",
+              base.name.c_str(), static_cast<unsigned long long>(base.seed), o.target, o.tolerance, o.method.c_str());
   std::printf("%4s  %10s  %10s  %10s  %8s\n", "run", "friction", "porosity", "std", "pack [s]");
   std::fflush(stdout);
   int run_number = 0;
@@ -71,10 +82,11 @@ void run_calibrate(const CalibrateOptions& o) {
     Scene scene = base;
     scene.particle_particle.friction = friction;
     char label[64];
-    std::snprintf(label, sizeof label, "dem mu=%.4g", friction);
-    const PackRun run = pack_and_analyse(scene, "dem", o.threads, make_progress_bar(label), table_analysis());
+    std::snprintf(label, sizeof label, "%s mu=%.4g", o.method.c_str(), friction);
+    const PackRun run = pack_and_analyse(scene, o.method, o.threads, make_progress_bar(label), table_analysis());
     if (!run.analysis_error.empty())  // no porosity to calibrate on: stop rather than use a made-up one
-      throw RunFailure("dem run at friction " + std::to_string(friction) + ": " + run.analysis_error, kExitAnalysisFailed);
+      throw RunFailure(o.method + " run at friction " + std::to_string(friction) + ": " + run.analysis_error,
+                       kExitAnalysisFailed);
     stds.push_back(run.analysis.bulk_std);
     times.push_back(run.pack_s);
     return run.analysis.bulk_mean;
@@ -98,6 +110,7 @@ void run_calibrate(const CalibrateOptions& o) {
                        {"porosity_std", stds[k]}, {"pack_s", times[k]}});
     OutputDir out(o.out, "calibrate");
     out.file("calibrate.json") << nlohmann::json{{"parameter", "particle_particle.friction"},
+                                                 {"method", o.method},
                                                  {"target_porosity", o.target},
                                                  {"tolerance", o.tolerance},
                                                  {"bracket", {lo, hi}},
@@ -119,14 +132,16 @@ void run_calibrate(const CalibrateOptions& o) {
 void add_calibrate_command(CLI::App& app) {
   auto o = std::make_shared<CalibrateOptions>();
   CLI::App* cal = app.add_subcommand(
-      "calibrate", "find the particle-particle friction at which DEM gives a target bulk porosity");
+      "calibrate", "find the particle-particle friction at which a pour (dem or rigid) gives a target bulk porosity");
   add_scene_options(*cal, o->scene);
   cal->add_option("--target-porosity", o->target, "bulk porosity to reach")->required();
   cal->add_option("--param", o->param, "parameter to vary: friction (particle-particle)")->required();
   cal->add_option("--tolerance", o->tolerance, "accept |porosity - target| <= this (default 0.002)");
-  cal->add_option("--max-runs", o->max_runs, "DEM runs at most, bracket ends included (default 8)");
+  cal->add_option("--method", o->method, "the packer whose pours are calibrated: dem (default, as the paper) or rigid")
+      ->check(CLI::IsMember(packing_method_names()));
+  cal->add_option("--max-runs", o->max_runs, "pours at most, bracket ends included (default 8)");
   cal->add_option("--bracket", o->bracket, "friction range lo,hi searched (default 0.05,0.6)");
-  add_threads_option(*cal, o->threads, "threads per DEM run (0 = all cores)");
+  add_threads_option(*cal, o->threads, "threads per pour (0 = all cores)");
   cal->add_option("--out", o->out, "also write calibrate.json (the runs and the result) here");
   cal->callback([o] { run_calibrate(*o); });
 }

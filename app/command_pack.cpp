@@ -20,21 +20,22 @@ namespace {
 // Checkpoints for a single dem run with --out (every checkpoint_every seconds and on SIGINT/SIGTERM);
 // the flag given where it cannot apply is an error. With resume, the scene must be the checkpoint's.
 RunControl checkpoint_control(const PackCommand& c, const Scene& scene) {
+  const bool checkpoints = packing_method(c.method).checkpoints;
   if (c.checkpoint_every_given) {
-    if (c.method != "dem") throw InputError("--checkpoint-every", "only dem runs write checkpoints");
+    if (!checkpoints) throw InputError("--checkpoint-every", "only dem runs write checkpoints");
     if (c.out.empty()) throw InputError("--checkpoint-every", "needs --out DIR (the checkpoint is kept beside it)");
     if (c.repeat > 1) throw InputError("--checkpoint-every", "not with --repeat (one checkpoint per run)");
     if (!(c.checkpoint_every >= 0)) throw InputError("--checkpoint-every", "must be >= 0 seconds (0 = none)");
   }
   RunControl control;
   if (c.resume) {
-    if (c.method != "dem" || c.out.empty() || c.repeat > 1)
+    if (!checkpoints || c.out.empty() || c.repeat > 1)
       throw InputError("resume", "only a dem run with --out and without --repeat has a checkpoint");
     if (read_saved_run(c.out).scene != to_json(scene))
       throw InputError("resume", "the scene is no longer the one checkpointed (a scene file or preset changed since); "
                                  "run the command again without resume");
   }
-  if (c.method == "dem" && !c.out.empty() && c.repeat == 1 && (c.checkpoint_every > 0 || c.resume)) {
+  if (checkpoints && !c.out.empty() && c.repeat == 1 && (c.checkpoint_every > 0 || c.resume)) {
     control.checkpoints = {checkpoint_state_file(c.out), c.checkpoint_every, c.resume};
     std::error_code ec;
     if (c.resume && !std::filesystem::exists(control.checkpoints.path, ec)) {

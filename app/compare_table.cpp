@@ -10,6 +10,13 @@
 namespace packbed {
 namespace {
 
+// The packer marked as the reference; liggghts, the exported deck, is never it.
+bool is_reference_method(const std::string& method) {
+  for (const PackingMethod& m : packing_methods())
+    if (m.name == method) return m.reference;
+  return false;
+}
+
 std::string fixed(double v, int digits) { return fmt(("%." + std::to_string(digits) + "f").c_str(), v); }
 
 std::string signed_fixed(double v, int digits) { return fmt(("%+." + std::to_string(digits) + "f").c_str(), v); }
@@ -111,7 +118,7 @@ CompareTable make_compare_table(const std::vector<CompareEntry>& entries) {
   CompareTable t;
   const CompareEntry* ref = nullptr;
   for (const CompareEntry& e : entries)
-    if (e.ran && e.method == "dem") ref = &e;
+    if (e.ran && is_reference_method(e.method)) ref = &e;
   for (const CompareEntry& e : entries)
     if (!ref && e.ran) ref = &e;
   if (ref) {

@@ -126,10 +126,17 @@ const std::vector<PackingMethod>& packing_methods() {
   // One line per method; the first is the default.
   static const std::vector<PackingMethod> methods{
       {"drop", "fast, the default", run_drop},
-      {"dem", "reference", run_dem},
-      {"rigid", "rigid-sphere pour, dem's porosity in a fraction of its time; the sweep default", run_rigid},
+      {"dem", "reference", run_dem, /*models_friction=*/true, /*checkpoints=*/true, /*reference=*/true},
+      {"rigid", "rigid-sphere pour, dem's porosity in a fraction of its time; the sweep default", run_rigid,
+       /*models_friction=*/true},
   };
   return methods;
+}
+
+const PackingMethod& packing_method(const std::string& name, const std::string& key) {
+  for (const PackingMethod& m : packing_methods())
+    if (m.name == name) return m;
+  throw InputError(key, "unknown method '" + name + "' (valid: " + joined(packing_method_names()) + ")");
 }
 
 std::vector<std::string> packing_method_names() {
@@ -155,11 +162,7 @@ const std::vector<std::string>& compare_methods() {
 
 PackRun pack_and_analyse(const Scene& scene, const std::string& method, int threads,
                          const Progress& progress, const AnalysisOptions& analysis, const RunControl& control) {
-  const PackingMethod* packer = nullptr;
-  for (const PackingMethod& m : packing_methods())
-    if (m.name == method) packer = &m;
-  if (!packer)
-    throw InputError("--method", "unknown method '" + method + "' (valid: " + joined(packing_method_names()) + ")");
+  const PackingMethod* packer = &packing_method(method);
   PackRun run;
   run.scene = scene;
   run.method = method;

@@ -65,6 +65,9 @@ struct PackingMethod {
   std::string name, help;
   MethodOutput (*pack)(const Scene& scene, const std::vector<double>& radii, int threads, const Progress& progress,
                        const RunControl& control);
+  bool models_friction = false;  // its bed depends on the particle friction (what calibrate varies)
+  bool checkpoints = false;      // a run with --out saves checkpoints and can be resumed
+  bool reference = false;        // the one compare judges the others against when it ran
 };
 
 // The packers, one entry each (app/pack_run.cpp): --method, its help, its errors and the dispatch are
@@ -72,6 +75,8 @@ struct PackingMethod {
 // quarter of the gap to DEM (README, bench/README.md).
 const std::vector<PackingMethod>& packing_methods();
 std::vector<std::string> packing_method_names();
+// The entry of `name`; InputError on `key` naming the valid ones when there is none.
+const PackingMethod& packing_method(const std::string& name, const std::string& key = "--method");
 // "drop (fast, the default), dem (reference)": for help texts.
 std::string packing_methods_help();
 

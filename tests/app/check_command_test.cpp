@@ -170,3 +170,17 @@ TEST_CASE("command-line overrides reach the resolved scene", "[unit]") {
   CHECK(s.particle_wall.friction == 0.5);
   CHECK(s.particle_wall.restitution == 0.66);
 }
+
+TEST_CASE("check --method prints only the notes that concern that packer", "[unit]") {
+  const Run all = run("check --preset b");
+  const Run drop = run("check --preset b --method drop");
+  const Run dem = run("check --preset b --method dem");
+  REQUIRE(all.code == 0);
+  REQUIRE(drop.code == 0);
+  REQUIRE(dem.code == 0);
+  CHECK_THAT(all.err, Contains("dem.dt ="));
+  CHECK_THAT(dem.err, Contains("dem.dt ="));
+  CHECK_THAT(drop.err, !Contains("dem.dt ="));  // a DEM-only assumption
+  CHECK(drop.out == all.out);                    // the scene itself is the same
+  CHECK(run("check --preset b --method nonsense").code == 2);
+}

@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "app/calibration.hpp"
 #include "core/input_error.hpp"
@@ -132,4 +134,37 @@ TEST_CASE("packbed calibrate: an unreachable target stops after the two bracket 
   int runs = 0;
   for (std::size_t at = r.out.find("\n   "); at != std::string::npos; at = r.out.find("\n   ", at + 1)) ++runs;
   CHECK(runs == 2);  // rows "   1 ..." and "   2 ..."
+}
+
+TEST_CASE("packbed calibrate --method rigid: the rows are rigid pours at those frictions; drop is refused",
+          "[regression]") {
+  const std::string scene = packbed::testing::tiny_scene_file("calibrate_rigid", "[inserts]\ncount = 1\n");
+  const auto r = run_packbed("calibrate --scene '" + scene +
+                             "' --method rigid --target-porosity 0.9 --param friction --bracket 0.02,0.5 --threads 1");
+  INFO(r.out << r.err);
+  CHECK(r.code == 2);  // out of reach: stops after the two bracket ends
+  CHECK(r.out.find("by rigid") != std::string::npos);
+  // Row k: "   k   friction   porosity ...". Each must be what a plain rigid pour at that friction gives.
+  std::vector<double> row_porosity;
+  for (const std::string& line : packbed::testing::text_lines(r.out)) {
+    int k = 0;
+    double friction = 0, porosity = 0;
+    if (std::sscanf(line.c_str(), "%d %lf %lf", &k, &friction, &porosity) != 3) continue;
+    const fs::path dir = scratch_dir() / ("calibrate_rigid_" + std::to_string(k));
+    fs::remove_all(dir);
+    const auto plain = run_packbed("--method rigid --scene '" + scene + "' --friction " + std::to_string(friction) +
+                                   " --threads 1 --out '" + dir.string() + "'");
+    REQUIRE(plain.code == 0);
+    const double plain_porosity =
+        nlohmann::json::parse(packbed::testing::slurp(dir / "report.json"))["porosity"]["bulk"]["mean"].get<double>();
+    CHECK(porosity == Approx(plain_porosity).margin(1e-5));  // printed to 5 decimals
+    row_porosity.push_back(porosity);
+  }
+  REQUIRE(row_porosity.size() == 2);
+  CHECK(row_porosity[1] > row_porosity[0]);  // friction loosens a rigid bed, as it does a DEM bed
+
+  const auto drop = run_packbed("calibrate --scene '" + scene + "' --method drop --target-porosity 0.4 --param friction");
+  CHECK(drop.code == 2);
+  CHECK(drop.err.find("--method") != std::string::npos);
+  CHECK(drop.err.find("does not model friction") != std::string::npos);
 }
