@@ -12,13 +12,14 @@
 #include "core/scene.hpp"
 #include "geometry/cell_grid.hpp"
 #include "geometry/wall_set.hpp"
+#include "tests/resolved_by_hand.hpp"
 
 namespace packbed::drop_test {
 
-// A resolved scene by hand: equidistant volume-less rule D' = D/(2n+1), tube k at (2k-1)D'/2
-// (thick walls centred on the same radii), m plates at 2 pi k / m.
-inline Scene make_scene(double D, double H, int tubes, int plates, double thickness, double d,
-                        std::int64_t count, std::uint64_t seed = 7) {
+// A scene with the equidistant rule by hand (D' = D/(2n+1), tube k at (2k-1)D'/2, thick walls
+// centred on the same radii, m plates at 2 pi k / m), resolved (tests/resolved_by_hand.hpp).
+inline Scene make_raw_scene(double D, double H, int tubes, int plates, double thickness, double d,
+                            std::int64_t count, std::uint64_t seed = 7) {
   Scene s;
   s.container.diameter = D;
   s.container.height = H;
@@ -35,6 +36,10 @@ inline Scene make_scene(double D, double H, int tubes, int plates, double thickn
   s.amount.count = count;
   s.seed = seed;
   return s;
+}
+inline Scene make_scene(double D, double H, int tubes, int plates, double thickness, double d,
+                        std::int64_t count, std::uint64_t seed = 7) {
+  return test::resolve_checked(make_raw_scene(D, H, tubes, plates, thickness, d, count, seed));
 }
 
 // The paper's polydisperse mix (mass fractions), drawn by number with n_i ~ w_i / d_i^3.

@@ -173,8 +173,9 @@ TEST_CASE("drop: landing on the rim of a short volume-less tube", "[regression]"
 }
 
 TEST_CASE("drop: wedges too narrow anywhere are an input error", "[regression]") {
-  // 16 plates in a 10 mm cylinder: between plates a 3 mm sphere needs rho >= 7.7 mm > R - r.
-  const Scene s = make_scene(0.01, 0.05, 0, 16, 0.0, 2 * r, 10);
+  // 16 plates in a 10 mm cylinder: between plates a 3 mm sphere needs rho >= 7.7 mm > R - r. The
+  // scene is of 0.8 mm spheres (resolve refuses 3 mm ones): the packer's own guard is tested here.
+  const Scene s = make_scene(0.01, 0.05, 0, 16, 0.0, 0.8e-3, 10);
   CHECK_THROWS_AS(drop_pack(s, std::vector<double>(10, r)), InputError);
   // The same plates leave room for 1 mm spheres near the wall.
   const DropResult ok = drop_pack(s, std::vector<double>(10, 0.4e-3));
@@ -198,8 +199,9 @@ TEST_CASE("drop: spheres over the event bound are re-dropped, counted, and aband
 }
 
 TEST_CASE("drop: fill height stops the run at the bed level", "[regression]") {
-  Scene s = make_scene(0.03, 0.1, 0, 0, 0.0, 2 * r, 5000);
-  s.amount.fill_height = 0.012;
+  Scene raw = make_raw_scene(0.03, 0.1, 0, 0, 0.0, 2 * r, 5000);
+  raw.amount.fill_height = 0.012;
+  const Scene s = packbed::test::resolve_checked(raw);
   const DropResult res = drop_pack(s, std::vector<double>(5000, r));
   CHECK(res.stats.reached_fill_height);
   CHECK(res.stats.placed < 5000);

@@ -1,12 +1,14 @@
 #pragma once
-// Test helpers for the geometry suite: resolved scenes built by hand (the tests do not depend on
-// core/scene_resolve) and inside-the-solid predicates written independently of geometry/wall.cpp.
+// Test helpers for the geometry suite: scenes with the equidistant rule by hand, resolved (and that
+// rule checked against resolve's, tests/resolved_by_hand.hpp), and inside-the-solid predicates
+// written independently of geometry/wall.cpp.
 #include <cmath>
 #include <variant>
 
 #include "core/scene.hpp"
 #include "core/vec.hpp"
 #include "geometry/wall.hpp"
+#include "tests/resolved_by_hand.hpp"
 
 namespace packbed::test {
 
@@ -28,8 +30,8 @@ inline Scene resolved_scene(double D, int n, double t_tube, int m, double t_plat
   s.plates.height = H;
   for (int k = 0; k < m; ++k) s.plates.angles.push_back(2 * M_PI * k / m);
   s.sizes.classes = {{0.003, 1.0}};
-  s.amount.count = 1000;
-  return s;
+  s.amount.count = 100;  // a bed that fits the smallest container the tests use (30 mm x 20 mm)
+  return resolve_checked(s);
 }
 
 // Whether p lies in the wall solid, grown by `tol` (closed sets, so points on faces count).

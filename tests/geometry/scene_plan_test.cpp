@@ -17,7 +17,8 @@ TEST_CASE("scene plan: free area and expected bed height in closed form", "[unit
   CHECK(a.outer_face == 0.06);
   CHECK(a.free_area == Approx(M_PI * 0.06 * 0.06).epsilon(1e-14));
   const double v = M_PI / 6 * 0.003 * 0.003 * 0.003;  // one 3 mm sphere
-  CHECK(a.expected_bed_height == Approx(1000 * v / (a.free_area * kExpectedPackingFraction)).epsilon(1e-14));
+  CHECK(a.expected_bed_height ==
+        Approx(static_cast<double>(*bare.amount.count) * v / (a.free_area * kExpectedPackingFraction)).epsilon(1e-14));
   // Thick tubes: the outer face moves in by t/2 and each tube takes 2 pi r t.
   const Scene tubes = test::resolved_scene(0.12, 3, 1e-3, 0, 0.0);
   const ScenePlan b = plan_scene(tubes);
@@ -36,8 +37,9 @@ TEST_CASE("scene plan: free area and expected bed height in closed form", "[unit
   CHECK(plan_scene(plates).free_area > M_PI * 0.06 * 0.06 - 4 * 2e-3 * (0.06 - 0.01));
   // A fill height caps the expected bed when the count reaches beyond it.
   Scene filled = bare;
-  filled.amount.fill_height = 0.001;
-  CHECK(plan_scene(filled).expected_bed_height == 0.001);
+  REQUIRE(a.expected_bed_height > 1e-4);
+  filled.amount.fill_height = 1e-4;
+  CHECK(plan_scene(filled).expected_bed_height == 1e-4);
 }
 
 TEST_CASE("scene plan: which cells admit which sizes", "[unit]") {

@@ -1,6 +1,6 @@
 #pragma once
-// Scenes built by hand (resolved fields filled in directly) and quick random packings for the
-// porosity tests.
+// Scenes (the equidistant rule by hand, then resolved: tests/resolved_by_hand.hpp) and quick random
+// packings for the porosity tests.
 #include <cmath>
 #include <vector>
 
@@ -10,6 +10,7 @@
 #include "core/scene_resolve.hpp"
 #include "geometry/cell_grid.hpp"
 #include "geometry/wall_set.hpp"
+#include "tests/resolved_by_hand.hpp"
 
 namespace porosity_fixtures {
 
@@ -28,7 +29,8 @@ inline packbed::Scene scene_with(double D, int tubes, double tube_t, int plates,
   s.plates.height = H;
   for (int k = 0; k < plates; ++k) s.plates.angles.push_back(2 * M_PI * k / plates);
   s.sizes.classes = {{2e-3, 1.0}};
-  return s;
+  s.amount.count = 1000;  // resolve's check that the bed fits the container needs an amount
+  return packbed::test::resolve_checked(s);
 }
 
 // Random sequential addition of equal spheres into the scene's container below z_top, keeping clear
