@@ -1,5 +1,6 @@
 // `packbed calibrate`: the paper's calibration — pours of one scene (dem, as the paper, or rigid),
-// varying one parameter until the bulk porosity hits a target. Parse -> load scene -> root search (app/calibration.hpp) -> print.
+// varying one parameter until the bulk porosity hits a target.
+// Parse -> load scene -> root search (app/calibration.hpp) -> print.
 #include <cstdio>
 #include <iostream>
 #include <memory>
