@@ -200,7 +200,8 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
   if (!st.settled)
     st.warnings.push_back("not settled within rigid.max_time = " + fmt(prm.max_time) + " s (" +
                           std::to_string(world.awake_count()) + " spheres still awake, largest speed " +
-                          fmt(world.max_speed()) + " m/s)");
+                          fmt(world.max_speed()) + " m/s); a deep bed may need more rigid.max_sweeps (now " +
+                          std::to_string(prm.max_sweeps) + "; 40 settled the paper's 40,000-sphere beds)");
   collect(world, result);
   st.pack_s = seconds_since(wall_clock_start);
   if (progress) progress(std::llround(prm.max_time * 1e6), std::llround(prm.max_time * 1e6));

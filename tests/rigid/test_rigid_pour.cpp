@@ -173,3 +173,14 @@ TEST_CASE("rigid: a pour of 100,000 spheres settles without overlap", "[slow]") 
   CHECK(res.stats.settled);
   CHECK(res.stats.final_max_overlap_rel <= 1e-9);
 }
+
+TEST_CASE("rigid: a pour cut short by rigid.max_time is reported unsettled, with the sweeps to raise", "[regression]") {
+  Scene s = small_scene(0.03, 0, 0, 0.0, mono(3e-3), 200, 4);
+  s.rigid.max_time = 0.02;  // the spheres are still falling
+  const RigidResult r = pour(s);
+  CHECK_FALSE(r.stats.settled);
+  bool named = false;
+  for (const std::string& w : r.stats.warnings)
+    named = named || (w.find("not settled") != std::string::npos && w.find("rigid.max_sweeps (now 10") != std::string::npos);
+  CHECK(named);
+}
