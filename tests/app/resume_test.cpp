@@ -28,15 +28,23 @@ int stop_after_first_checkpoint(const std::string& scene, const fs::path& out, c
   return std::stoi(slurp(code));
 }
 
+// A fresh folder scratch/NAME holding the unbroken run of `scene` in NAME/plain, the bytes a resumed
+// run must end with.
+fs::path folder_with_plain_run(const std::string& scene, const std::string& name, int threads) {
+  const fs::path dir = scratch_dir() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const BinaryRun plain = run_packbed("--method dem --scene '" + scene + "' --threads " + std::to_string(threads) +
+                                      " --out '" + (dir / "plain").string() + "'");
+  REQUIRE(plain.code == 0);
+  return dir;
+}
+
 }  // namespace
 
 TEST_CASE("A dem run stopped by SIGTERM resumes to the same particles, byte for byte", "[integration]") {
   const std::string scene = soft_scene();
-  const fs::path dir = scratch_dir() / "resume_term";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const BinaryRun plain = run_packbed("--method dem --scene '" + scene + "' --threads 1 --out '" + (dir / "plain").string() + "'");
-  REQUIRE(plain.code == 0);
+  const fs::path dir = folder_with_plain_run(scene, "resume_term", 1);
 
   const fs::path out = dir / "stopped";
   CHECK(stop_after_first_checkpoint(scene, out, "TERM") == 6);
@@ -53,11 +61,7 @@ TEST_CASE("A dem run stopped by SIGTERM resumes to the same particles, byte for 
 
 TEST_CASE("A dem run killed after a periodic checkpoint resumes to the same particles", "[integration]") {
   const std::string scene = soft_scene();
-  const fs::path dir = scratch_dir() / "resume_kill";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const BinaryRun plain = run_packbed("--method dem --scene '" + scene + "' --threads 2 --out '" + (dir / "plain").string() + "'");
-  REQUIRE(plain.code == 0);
+  const fs::path dir = folder_with_plain_run(scene, "resume_kill", 2);
   const fs::path out = dir / "killed";
   CHECK(stop_after_first_checkpoint(scene, out, "KILL") != 0);
   const BinaryRun resumed = run_packbed("resume '" + out.string() + "'");
@@ -68,11 +72,7 @@ TEST_CASE("A dem run killed after a periodic checkpoint resumes to the same part
 
 TEST_CASE("A dem run killed before its first checkpoint is poured again by resume", "[integration]") {
   const std::string scene = soft_scene();
-  const fs::path dir = scratch_dir() / "resume_early";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const BinaryRun plain = run_packbed("--method dem --scene '" + scene + "' --threads 1 --out '" + (dir / "plain").string() + "'");
-  REQUIRE(plain.code == 0);
+  const fs::path dir = folder_with_plain_run(scene, "resume_early", 1);
   const fs::path out = dir / "early", command = dir / ".early.checkpoint" / "command.json";
   const std::string script = "'" + std::string(PACKBED_BINARY) + "' --method dem --scene '" + scene + "' --out '" +
                              out.string() + "' >/dev/null 2>&1 & pid=$!; for i in $(seq 600); do [ -f '" +
