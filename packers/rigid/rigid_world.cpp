@@ -393,7 +393,7 @@ void World::project_overlaps(int sweeps, double tolerance_rel) {
       const double wa = inv_mass_[a];
       if (c.b >= 0) {
         const int b = c.b;
-        const double wb = awake_[b] ? inv_mass_[b] : 0.0;
+        const double wb = contact_inverse_mass(b);
         const Vec3 d = x_[a] - x_[b];
         const double dist = d.norm();
         const double overlap = r_[a] + r_[b] - dist;
