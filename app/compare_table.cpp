@@ -12,9 +12,8 @@ namespace {
 
 // The packer marked as the reference; liggghts, the exported deck, is never it.
 bool is_reference_method(const std::string& method) {
-  for (const PackingMethod& m : packing_methods())
-    if (m.name == method) return m.reference;
-  return false;
+  const PackingMethod* m = find_packing_method(method);
+  return m && m->reference;
 }
 
 std::string fixed(double v, int digits) { return fmt(("%." + std::to_string(digits) + "f").c_str(), v); }

@@ -133,9 +133,14 @@ const std::vector<PackingMethod>& packing_methods() {
   return methods;
 }
 
-const PackingMethod& packing_method(const std::string& name, const std::string& key) {
+const PackingMethod* find_packing_method(const std::string& name) {
   for (const PackingMethod& m : packing_methods())
-    if (m.name == name) return m;
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+const PackingMethod& packing_method(const std::string& name, const std::string& key) {
+  if (const PackingMethod* m = find_packing_method(name)) return *m;
   throw InputError(key, "unknown method '" + name + "' (valid: " + joined(packing_method_names()) + ")");
 }
 

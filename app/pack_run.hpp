@@ -75,6 +75,8 @@ struct PackingMethod {
 // quarter of the gap to DEM (README, bench/README.md).
 const std::vector<PackingMethod>& packing_methods();
 std::vector<std::string> packing_method_names();
+// The entry of `name`, or nullptr when no packer has that name (liggghts, a typo).
+const PackingMethod* find_packing_method(const std::string& name);
 // The entry of `name`; InputError on `key` naming the valid ones when there is none.
 const PackingMethod& packing_method(const std::string& name, const std::string& key = "--method");
 // "drop (fast, the default), dem (reference)": for help texts.
