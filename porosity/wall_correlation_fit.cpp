@@ -51,16 +51,17 @@ WallFitParameters profile_start(const std::vector<double>& x, const std::vector<
   WallFitParameters best;
   double best_ssr = INFINITY;
   const double n = static_cast<double>(x.size());
+  std::vector<double> e(x.size());
   for (int k = 0; k <= 240; ++k) {
     const double B = 1e-3 * std::pow(10.0, k / 60.0);  // 1e-3 .. 10
     // Straight-line regression of y on e = exp(-B x), in centred form (well conditioned even when
     // e hardly varies).
     double e_mean = 0, y_mean = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) e_mean += std::exp(-B * x[i]), y_mean += y[i];
+    for (std::size_t i = 0; i < x.size(); ++i) e[i] = std::exp(-B * x[i]), e_mean += e[i], y_mean += y[i];
     e_mean /= n, y_mean /= n;
     double see = 0, sey = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      const double de = std::exp(-B * x[i]) - e_mean;
+      const double de = e[i] - e_mean;
       see += de * de, sey += de * (y[i] - y_mean);
     }
     if (!(see > 0)) continue;
