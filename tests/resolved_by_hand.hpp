@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
-#include <string>
+#include <vector>
 
 #include "core/scene.hpp"
 #include "geometry/scene_plan.hpp"

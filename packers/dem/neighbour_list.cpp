@@ -7,7 +7,6 @@
 #include <numeric>
 
 #include "geometry/cell_grid.hpp"
-
 #include "geometry/wall.hpp"
 
 namespace packbed::dem {

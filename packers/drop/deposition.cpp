@@ -31,7 +31,6 @@ bool trace_on() {
 
 const Vec3 kUp = Vec3::UnitZ();
 
-
 // Whether a touched point with an upward normal lies inside a flat face (floor, the top of a thick
 // tube or plate) rather than on a rim or edge, where the sphere would roll off.
 bool on_flat_top(const Wall& w, const Vec3& p) {
