@@ -59,6 +59,7 @@ nlohmann::json rigid_json(const RigidStats& s) {
           {"physical_time_s", s.physical_time_s},
           {"mean_sweeps_per_step", s.mean_sweeps_per_step},
           {"unconverged_steps", s.unconverged_steps},
+          {"largest_sweep_limit", s.largest_sweep_limit},
           {"mean_awake_fraction", s.mean_awake_fraction},
           {"mean_contacts_per_step", s.mean_contacts_per_step},
           {"sleeps", s.sleeps},

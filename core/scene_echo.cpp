@@ -117,6 +117,7 @@ std::string to_toml(const Scene& s) {
   const RigidParameters& r = s.rigid;
   o << "\n[rigid]  # pours as [dem] says; 0 = chosen by the packer\ndt = " << format_double(r.dt)
     << "\nstep_fraction = " << format_double(r.step_fraction) << "\nmax_sweeps = " << r.max_sweeps
+    << "\nsweeps_per_layer = " << format_double(r.sweeps_per_layer)
     << "\nsweep_tolerance = " << format_double(r.sweep_tolerance) << "\nsleeping = " << (r.sleeping ? "true" : "false")
     << "\nsleep_speed = " << format_double(r.sleep_speed) << "\nsleep_time = " << format_double(r.sleep_time)
     << "\nwake_speed = " << format_double(r.wake_speed) << "\nmax_time = " << format_double(r.max_time)
@@ -168,6 +169,7 @@ nlohmann::json to_json(const Scene& s) {
         {"max_redrops", s.drop.max_redrops}}},
       {"rigid",
        {{"dt", s.rigid.dt}, {"step_fraction", s.rigid.step_fraction}, {"max_sweeps", s.rigid.max_sweeps},
+        {"sweeps_per_layer", s.rigid.sweeps_per_layer},
         {"sweep_tolerance", s.rigid.sweep_tolerance}, {"sleeping", s.rigid.sleeping},
         {"sleep_speed", s.rigid.sleep_speed}, {"sleep_time", s.rigid.sleep_time},
         {"wake_speed", s.rigid.wake_speed}, {"max_time", s.rigid.max_time},

@@ -218,11 +218,12 @@ void read_drop(const Section& s, DropParameters& d) {
 }
 
 void read_rigid(const Section& s, RigidParameters& r) {
-  s.only({"dt", "step_fraction", "max_sweeps", "sweep_tolerance", "sleeping", "sleep_speed", "sleep_time",
+  s.only({"dt", "step_fraction", "max_sweeps", "sweeps_per_layer", "sweep_tolerance", "sleeping", "sleep_speed", "sleep_time",
           "wake_speed", "max_time", "settle_awake_fraction"});
   s.number("dt", r.dt);
   s.number("step_fraction", r.step_fraction);
   s.integer("max_sweeps", r.max_sweeps);
+  s.number("sweeps_per_layer", r.sweeps_per_layer);
   s.number("sweep_tolerance", r.sweep_tolerance);
   s.boolean("sleeping", r.sleeping);
   s.number("sleep_speed", r.sleep_speed);

@@ -315,6 +315,7 @@ Scene resolve_values(Scene s) {
   if (rigid.step_fraction > 0.5)
     throw InputError("rigid.step_fraction", "must be at most 0.5 (a sphere may move half its radius per step)");
   if (rigid.max_sweeps < 1) throw InputError("rigid.max_sweeps", "must be at least 1");
+  require_non_negative("rigid.sweeps_per_layer", rigid.sweeps_per_layer, "");
   require_positive("rigid.sweep_tolerance", rigid.sweep_tolerance, "");
   require_non_negative("rigid.sleep_speed", rigid.sleep_speed, " m/s");
   require_non_negative("rigid.sleep_time", rigid.sleep_time, " s");

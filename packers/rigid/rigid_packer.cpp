@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 #include "core/input_error.hpp"
@@ -25,8 +26,8 @@ std::string fmt(double v) { return number_text(v, 4); }
 
 // The numerical settings of the pour: the scene's where it gives them, else derived from the
 // sphere sizes and the fastest fall the pour can produce (each reported as assumed).
-rigid::WorldSettings world_settings(const Scene& scene, double r_min, double r_max, double top_z, int threads,
-                                    RigidStats& st) {
+rigid::WorldSettings world_settings(const Scene& scene, double r_min, double r_max, double mean_radius, double top_z,
+                                    int threads, RigidStats& st) {
   const RigidParameters& prm = scene.rigid;
   const double g = scene.dem.gravity, v0 = scene.dem.initial_velocity;
   rigid::WorldSettings w;
@@ -39,6 +40,8 @@ rigid::WorldSettings world_settings(const Scene& scene, double r_min, double r_m
                           " of the smallest radius at the fall speed " + fmt(fall_speed) + " m/s)");
   w.threads = threads;
   w.max_sweeps = prm.max_sweeps;
+  w.sweeps_per_layer = prm.sweeps_per_layer;
+  w.layer_height = 2 * mean_radius;
   w.sweep_tolerance = prm.sweep_tolerance;
   w.friction_pp = scene.particle_particle.friction;
   w.friction_pw = scene.particle_wall.friction;
@@ -80,6 +83,7 @@ void collect(rigid::World& world, RigidResult& result) {
   st.physical_time_s = world.time();
   st.mean_sweeps_per_step = c.steps > 0 ? double(c.sweeps) / double(c.steps) : 0.0;
   st.unconverged_steps = c.unconverged_steps;
+  st.largest_sweep_limit = c.largest_sweep_limit;
   st.mean_awake_fraction = c.steps > 0 && n > 0 ? double(c.awake_sphere_steps) / double(c.steps) / n : 0.0;
   st.mean_contacts_per_step = c.steps > 0 ? double(c.contact_steps) / double(c.steps) : 0.0;
   st.mean_solves_per_contact = c.contact_steps > 0 ? double(c.contact_solves) / double(c.contact_steps) : 0.0;
@@ -118,7 +122,8 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
   const bool rain = pour.pouring == DemParameters::Pouring::rain;
   // A resolved rain scene carries its slab; a cloud's is sized for the pool, as the DEM pour does.
   pour::InsertionSlab slab = pour::insertion_slab(scene, radii);
-  rigid::World world(walls, world_settings(scene, r_min, r_max, slab.z_max, threads, st));
+  const double mean_radius = std::accumulate(radii.begin(), radii.end(), 0.0) / static_cast<double>(radii.size());
+  rigid::World world(walls, world_settings(scene, r_min, r_max, mean_radius, slab.z_max, threads, st));
   const double dt = world.settings().dt;
   Rng rng(scene.seed ^ 0x9e3779b97f4a7c15ULL);
 
@@ -200,8 +205,11 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
   if (!st.settled)
     st.warnings.push_back("not settled within rigid.max_time = " + fmt(prm.max_time) + " s (" +
                           std::to_string(world.awake_count()) + " spheres still awake, largest speed " +
-                          fmt(world.max_speed()) + " m/s); a deep bed may need more rigid.max_sweeps (now " +
-                          std::to_string(prm.max_sweeps) + "; 40 settled the paper's 40,000-sphere beds)");
+                          fmt(world.max_speed()) + " m/s, sweeps limited to " +
+                          std::to_string(world.counters().largest_sweep_limit) +
+                          " per step); a bed that keeps waking may need more rigid.sweeps_per_layer (now " +
+                          fmt(prm.sweeps_per_layer) + ") or rigid.max_sweeps (now " + std::to_string(prm.max_sweeps) +
+                          ")");
   collect(world, result);
   st.pack_s = seconds_since(wall_clock_start);
   if (progress) progress(std::llround(prm.max_time * 1e6), std::llround(prm.max_time * 1e6));

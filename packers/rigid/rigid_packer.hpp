@@ -21,7 +21,8 @@ struct RigidStats {
   std::int64_t steps = 0;
   double dt_s = 0.0, physical_time_s = 0.0;
   double mean_sweeps_per_step = 0.0;
-  std::int64_t unconverged_steps = 0;   // steps whose sweeps hit rigid.max_sweeps
+  std::int64_t unconverged_steps = 0;   // steps whose sweeps hit their limit
+  int largest_sweep_limit = 0;          // rigid.max_sweeps, or more in a deep awake bed
   double mean_awake_fraction = 0.0;     // awake spheres per step over the spheres present at the end
   double mean_contacts_per_step = 0.0;
   double mean_solves_per_contact = 0.0; // contact updates per step over contacts (sweeps skip converged ones)

@@ -450,6 +450,31 @@ void World::update_sleep() {
   }
 }
 
+// Gauss–Seidel carries an impulse about one layer of contacts per sweep, so an awake column that
+// holds its own weight needs sweeps in proportion to its depth; with too few it sinks a little each
+// step, the motion wakes the spheres round it, and in a deep bed the whole bed ends up awake.
+// The depth is that of the awake spheres that carried load in the last step (the rain in flight
+// has contacts too, but carries nothing).
+int World::sweep_limit() const {
+  if (!(settings_.sweeps_per_layer > 0) || !(settings_.layer_height > 0)) return settings_.max_sweeps;
+  double z_low = 0.0, z_high = 0.0;
+  bool any = false;
+  auto take = [&](std::int32_t i) {
+    if (i < 0 || !awake_[i]) return;
+    z_low = any ? std::min(z_low, x_[i].z()) : x_[i].z();
+    z_high = any ? std::max(z_high, x_[i].z()) : x_[i].z();
+    any = true;
+  };
+  for (const Contact& c : prev_)
+    if (c.lambda_n > 0) {
+      take(c.a);
+      take(c.b);
+    }
+  if (!any) return settings_.max_sweeps;
+  const double layers = (z_high - z_low) / settings_.layer_height + 1;
+  return std::max(settings_.max_sweeps, static_cast<int>(std::ceil(settings_.sweeps_per_layer * layers)));
+}
+
 void World::step() {
   const double dt = settings_.dt;
   refresh_bins();
@@ -464,7 +489,9 @@ void World::step() {
   load_solver();
   const double tolerance = settings_.sweep_tolerance * min_weight_impulse_;
   bool converged = true;
-  const int sweeps = solver_.solve(group_start_, settings_.max_sweeps, tolerance, settings_.threads, converged);
+  const int limit = sweep_limit();
+  counters_.largest_sweep_limit = std::max(counters_.largest_sweep_limit, limit);
+  const int sweeps = solver_.solve(group_start_, limit, tolerance, settings_.threads, converged);
   store_solver();
   counters_.sweeps += sweeps;
   counters_.contact_solves += static_cast<std::int64_t>(sweeps) * static_cast<std::int64_t>(contacts_.size());

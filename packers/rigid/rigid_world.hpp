@@ -32,7 +32,11 @@ namespace packbed::rigid {
 struct WorldSettings {
   double dt = 1e-4;                   // [s]
   Vec3 gravity = Vec3(0, 0, -9.81);   // [m/s²]; tilt it to model an incline
-  int max_sweeps = 20;                // Gauss–Seidel sweeps per step, at most
+  int max_sweeps = 20;                // Gauss–Seidel sweeps per step, at most (in a shallow awake bed)
+  // A step whose awake spheres in contact span L layers of layer_height gets up to
+  // sweeps_per_layer x L sweeps when that is more than max_sweeps (0: max_sweeps always).
+  double sweeps_per_layer = 0.0;
+  double layer_height = 0.0;          // [m] a layer of the bed: the mean diameter
   // Sweeps stop once no impulse changed by more than this fraction of the lightest sphere's weight
   // impulse m g dt in a whole sweep.
   double sweep_tolerance = 1e-2;
@@ -55,7 +59,8 @@ struct WorldSettings {
 struct WorldCounters {
   std::int64_t steps = 0;
   std::int64_t sweeps = 0;           // Gauss–Seidel sweeps over all steps
-  std::int64_t unconverged_steps = 0;  // steps that used max_sweeps without meeting the tolerance
+  std::int64_t unconverged_steps = 0;  // steps that used their sweep limit without meeting the tolerance
+  int largest_sweep_limit = 0;       // the largest sweep limit a step got
   std::int64_t contact_steps = 0;    // contacts summed over steps
   std::int64_t contact_solves = 0;   // contact updates in the sweeps, summed over steps
   std::int64_t awake_sphere_steps = 0;
@@ -130,6 +135,8 @@ class World {
   void warm_start();
   static constexpr int kGroups = 4;  // slabs of contacts swept at once
   void load_solver();
+  // The sweep limit of this step: max_sweeps, or sweeps_per_layer per layer of the awake contacts.
+  int sweep_limit() const;
   void store_solver();
   // u = relative velocity of a's surface point.
   Vec3 sphere_contact_velocity(const Contact& c) const;

@@ -141,6 +141,9 @@ TEST_CASE("validation names the key of each bad value", "[unit]") {
   s.rigid.settle_awake_fraction = 1.0;  // the whole bed awake would count as settled
   CHECK(error_key(s) == "rigid.settle_awake_fraction");
   s = base;
+  s.rigid.sweeps_per_layer = -1.0;
+  CHECK(error_key(s) == "rigid.sweeps_per_layer");
+  s = base;
   s.plates.count = 200;
   s.plates.thickness = 2e-3;
   CHECK(error_key(s) == "plates.count");

@@ -197,3 +197,41 @@ TEST_CASE("rigid: an isolated collision conserves momentum and angular momentum 
     CHECK(before - w0.kinetic_energy() == Approx(0.5 * m_eff * un_before * un_before * (1 - e * e)).epsilon(1e-9));
   }
 }
+
+TEST_CASE("rigid: a sphere landing on a column of 30 gets it the sweeps of 30 layers, and the column stays put",
+          "[physics]") {
+  // A column of touching spheres in a tube just wider than them, on the floor, all awake. A sphere
+  // falls onto its top. Rigid and on a rigid floor, the column cannot move: the impact's impulse
+  // must reach the floor within the step. Gauss–Seidel carries it about a layer per sweep, so with
+  // the step's sweeps limited to 10 the column's lower part is left moving.
+  constexpr int layers = 30;
+  auto column_speed_after_impact = [&](double sweeps_per_layer, int& limit) {
+    WorldSettings s = settings(1e-4, 0.19, 0.5);
+    s.sleeping = false;
+    s.max_sweeps = 10;
+    s.sweeps_per_layer = sweeps_per_layer;
+    s.layer_height = 2 * r;
+    WallSet tube;
+    tube.radius = 1.02 * r;
+    tube.height = 1.0;
+    tube.walls = {Floor{}, OuterWall{1.02 * r}};
+    World world(tube, s);
+    for (int k = 0; k < layers; ++k) world.add(Vec3(0, 0, r + 2 * r * k), Vec3::Zero(), r, rho);
+    for (int k = 0; k < 50; ++k) world.step();  // the column carries its weight
+    // The striker arrives at 0.5 m/s, touching the column within the next step.
+    world.add(Vec3(0, 0, r + 2 * r * layers + 0.2 * r), Vec3(0, 0, -0.5), r, rho);
+    world.step();
+    limit = world.counters().largest_sweep_limit;
+    double fastest = 0.0;
+    for (int k = 0; k < layers; ++k) fastest = std::max(fastest, world.velocity(k).norm());
+    return fastest;
+  };
+  int limit_deep = 0, limit_fixed = 0;
+  const double deep = column_speed_after_impact(1.0, limit_deep);
+  const double fixed = column_speed_after_impact(0.0, limit_fixed);
+  INFO("column speed after the impact: " << deep << " m/s with the depth rule, " << fixed << " m/s with 10 sweeps");
+  CHECK(limit_deep >= layers);
+  CHECK(limit_fixed == 10);
+  CHECK(fixed > 1e-3);
+  CHECK(deep < 0.25 * fixed);
+}

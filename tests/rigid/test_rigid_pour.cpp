@@ -181,6 +181,7 @@ TEST_CASE("rigid: a pour cut short by rigid.max_time is reported unsettled, with
   CHECK_FALSE(r.stats.settled);
   bool named = false;
   for (const std::string& w : r.stats.warnings)
-    named = named || (w.find("not settled") != std::string::npos && w.find("rigid.max_sweeps (now 10") != std::string::npos);
+    named = named || (w.find("not settled") != std::string::npos && w.find("rigid.sweeps_per_layer (now 1)") != std::string::npos &&
+                      w.find("rigid.max_sweeps (now 10)") != std::string::npos);
   CHECK(named);
 }
