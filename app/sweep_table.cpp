@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "app/pack_run.hpp"
 #include "app/rank_correlation.hpp"
 #include "core/joined.hpp"
 #include "porosity/sample_stats.hpp"
@@ -114,10 +115,19 @@ SweepTable make_sweep_table(const std::vector<SweepRecord>& records) {
         break;
       }
   }
-  // Fidelity: designs packed by dem and by a fast method (drop when it ran, else rigid).
+  // Fidelity: designs packed by the reference and by a fast method, the first other packer of the
+  // method list that ran (drop before rigid).
   SweepFidelity f;
-  const bool drop_ran = std::any_of(t.rows.begin(), t.rows.end(), [](const SweepRow& r) { return r.record.method == "drop"; });
-  f.fast = drop_ran ? "drop" : "rigid";
+  auto ran = [&](const std::string& method) {
+    return std::any_of(t.rows.begin(), t.rows.end(), [&](const SweepRow& r) { return r.record.method == method; });
+  };
+  for (const PackingMethod& m : packing_methods())
+    if (m.reference) f.reference = m.name;
+  for (const PackingMethod& m : packing_methods())
+    if (!m.reference && ran(m.name)) {
+      f.fast = m.name;
+      break;
+    }
   std::vector<double> fast, reference;
   for (const SweepRow& a : t.rows) {
     if (!a.record.ok || a.record.method != f.fast) continue;

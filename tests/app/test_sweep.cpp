@@ -117,6 +117,20 @@ TEST_CASE("Spearman's rho against hand-computed values", "[unit]") {
   CHECK_FALSE(spearman_rank_correlation({1, 2}, {1, 2, 3}));
 }
 
+TEST_CASE("sweep table: the fidelity line judges the fast method that ran against dem", "[unit]") {
+  const std::vector<SweepRecord> rigid_only = {record(0, 0, "rigid", 0.39, 1.0e-8), record(0, 0, "dem", 0.38, 0.8e-8),
+                                               record(3, 0, "rigid", 0.41, 1.1e-8), record(3, 0, "dem", 0.40, 0.9e-8)};
+  const SweepTable t = make_sweep_table(rigid_only);
+  REQUIRE(t.fidelity);
+  CHECK(t.fidelity->fast == "rigid");
+  CHECK(t.fidelity->reference == "dem");
+  CHECK(t.fidelity->designs == 2);
+  std::vector<SweepRecord> all_three = rigid_only;
+  all_three.push_back(record(0, 0, "drop", 0.43, 1.0e-8));
+  all_three.push_back(record(3, 0, "drop", 0.45, 1.0e-8));
+  CHECK(make_sweep_table(all_three).fidelity->fast == "drop");  // the first of the method list
+}
+
 TEST_CASE("sweep table: ranks, gains over the design without inserts, screening fidelity", "[unit]") {
   std::vector<SweepRecord> records = {
       record(0, 0, "drop", 0.42, 1.0e-8), record(0, 0, "dem", 0.37, 0.8e-8),
