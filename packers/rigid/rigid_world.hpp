@@ -33,7 +33,7 @@ struct WorldSettings {
   double dt = 1e-4;                   // [s]
   Vec3 gravity = Vec3(0, 0, -9.81);   // [m/s²]; tilt it to model an incline
   int max_sweeps = 20;                // Gauss–Seidel sweeps per step, at most (in a shallow awake bed)
-  // A step whose awake spheres in contact span L layers of layer_height gets up to
+  // A step whose awake load-bearing spheres span L layers of layer_height gets up to
   // sweeps_per_layer x L sweeps when that is more than max_sweeps (0: max_sweeps always).
   double sweeps_per_layer = 0.0;
   double layer_height = 0.0;          // [m] a layer of the bed: the mean diameter
@@ -135,7 +135,8 @@ class World {
   void warm_start();
   static constexpr int kGroups = 4;  // slabs of contacts swept at once
   void load_solver();
-  // The sweep limit of this step: max_sweeps, or sweeps_per_layer per layer of the awake contacts.
+  // The sweep limit of this step: max_sweeps, or sweeps_per_layer per layer of the awake load-bearing
+  // spheres.
   int sweep_limit() const;
   void store_solver();
   // u = relative velocity of a's surface point.

@@ -1,5 +1,6 @@
 // The rigid world against cases with an exact answer: a bouncing sphere, a sphere on an incline,
-// a sphere seated on three others, an isolated collision's momentum and energy.
+// a sphere seated on three others, an isolated collision's momentum and energy, an awake column
+// holding its weight.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -198,14 +199,14 @@ TEST_CASE("rigid: an isolated collision conserves momentum and angular momentum 
   }
 }
 
-TEST_CASE("rigid: a sphere landing on a column of 30 gets it the sweeps of 30 layers, and the column stays put",
+TEST_CASE("rigid: an awake column of 30 spheres gets the sweeps of 30 layers and holds its weight far better than with 10",
           "[physics]") {
-  // A column of touching spheres in a tube just wider than them, on the floor, all awake. A sphere
-  // falls onto its top. Rigid and on a rigid floor, the column cannot move: the impact's impulse
-  // must reach the floor within the step. Gauss–Seidel carries it about a layer per sweep, so with
-  // the step's sweeps limited to 10 the column's lower part is left moving.
+  // A column of touching spheres in a tube just wider than them, on the floor, all awake (sleeping
+  // off). Exact answer: it stays at rest, every contact carrying the weight above it. Gauss–Seidel
+  // carries the weight about a layer per sweep, so with the step's sweeps limited to 10 the column
+  // keeps sinking into its contacts (the projection undoing it) and its spheres keep moving.
   constexpr int layers = 30;
-  auto column_speed_after_impact = [&](double sweeps_per_layer, int& limit) {
+  auto column_speed = [&](double sweeps_per_layer, int& limit) {
     WorldSettings s = settings(1e-4, 0.19, 0.5);
     s.sleeping = false;
     s.max_sweeps = 10;
@@ -217,21 +218,18 @@ TEST_CASE("rigid: a sphere landing on a column of 30 gets it the sweeps of 30 la
     tube.walls = {Floor{}, OuterWall{1.02 * r}};
     World world(tube, s);
     for (int k = 0; k < layers; ++k) world.add(Vec3(0, 0, r + 2 * r * k), Vec3::Zero(), r, rho);
-    for (int k = 0; k < 50; ++k) world.step();  // the column carries its weight
-    // The striker arrives at 0.5 m/s, touching the column within the next step.
-    world.add(Vec3(0, 0, r + 2 * r * layers + 0.2 * r), Vec3(0, 0, -0.5), r, rho);
-    world.step();
+    for (int k = 0; k < 50; ++k) world.step();
     limit = world.counters().largest_sweep_limit;
     double fastest = 0.0;
     for (int k = 0; k < layers; ++k) fastest = std::max(fastest, world.velocity(k).norm());
     return fastest;
   };
   int limit_deep = 0, limit_fixed = 0;
-  const double deep = column_speed_after_impact(1.0, limit_deep);
-  const double fixed = column_speed_after_impact(0.0, limit_fixed);
-  INFO("column speed after the impact: " << deep << " m/s with the depth rule, " << fixed << " m/s with 10 sweeps");
-  CHECK(limit_deep >= layers);
+  const double deep = column_speed(1.0, limit_deep);
+  const double fixed = column_speed(0.0, limit_fixed);
+  INFO("column speed after 50 steps: " << deep << " m/s with the depth rule, " << fixed << " m/s with 10 sweeps");
+  CHECK(limit_deep == layers);
   CHECK(limit_fixed == 10);
-  CHECK(fixed > 1e-3);
+  CHECK(fixed > 9.81 * 1e-4);  // more than one step's gravity left unbalanced
   CHECK(deep < 0.25 * fixed);
 }
