@@ -457,20 +457,15 @@ void World::update_sleep() {
 // has contacts too, but carries nothing).
 int World::sweep_limit() const {
   if (!(settings_.sweeps_per_layer > 0) || !(settings_.layer_height > 0)) return settings_.max_sweeps;
-  double z_low = 0.0, z_high = 0.0;
-  bool any = false;
-  auto take = [&](std::int32_t i) {
-    if (i < 0 || !awake_[i]) return;
-    z_low = any ? std::min(z_low, x_[i].z()) : x_[i].z();
-    z_high = any ? std::max(z_high, x_[i].z()) : x_[i].z();
-    any = true;
-  };
+  double z_low = INFINITY, z_high = -INFINITY;
   for (const Contact& c : prev_)
-    if (c.lambda_n > 0) {
-      take(c.a);
-      take(c.b);
-    }
-  if (!any) return settings_.max_sweeps;
+    if (c.lambda_n > 0)
+      for (const std::int32_t i : {c.a, c.b})
+        if (i >= 0 && awake_[i]) {
+          z_low = std::min(z_low, x_[i].z());
+          z_high = std::max(z_high, x_[i].z());
+        }
+  if (z_high < z_low) return settings_.max_sweeps;  // no awake sphere carried load
   const double layers = (z_high - z_low) / settings_.layer_height + 1;
   return std::max(settings_.max_sweeps, static_cast<int>(std::ceil(settings_.sweeps_per_layer * layers)));
 }
