@@ -72,6 +72,8 @@ nlohmann::json rigid_json(const RigidStats& s) {
           {"inserted", s.inserted},
           {"requested", s.requested},
           {"threads_used", s.threads_used},
+          {"neighbour_list_builds", s.neighbour_list_builds},
+          {"list_walk_fraction", s.list_walk_fraction},
           {"mean_solves_per_contact", s.mean_solves_per_contact},
           {"sleep_speed_m_s", s.sleep_speed},
           {"sleep_time_s", s.sleep_time},

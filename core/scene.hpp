@@ -109,7 +109,7 @@ struct RigidParameters {
   // 4 seeds), 0.3 0.4085 and 0.5 0.4086 (2 seeds each) in a third and a fifth of the steps, but at
   // 0.2 and above small pours in narrow cells no longer settle within max_time and friction matters
   // less (tests/rigid); see bench/README.md "rigid".
-  double step_fraction = 0.3;    // largest distance a sphere moves in a step, over the smallest radius
+  double step_fraction = 0.5;    // largest distance a sphere moves in a step, over the smallest radius
   int max_sweeps = 10;           // Gauss-Seidel sweeps per step, at most, in a shallow awake bed
   // A step whose awake load-bearing spheres span L mean diameters of height gets up to
   // sweeps_per_layer x L sweeps when that is more than max_sweeps (0: max_sweeps whatever the depth).

@@ -88,6 +88,8 @@ void collect(rigid::World& world, RigidResult& result) {
   st.mean_contacts_per_step = c.steps > 0 ? double(c.contact_steps) / double(c.steps) : 0.0;
   st.mean_solves_per_contact = c.contact_steps > 0 ? double(c.contact_solves) / double(c.contact_steps) : 0.0;
   st.threads_used = world.settings().threads;
+  st.neighbour_list_builds = c.list_builds;
+  st.list_walk_fraction = c.awake_sphere_steps > 0 ? double(c.list_walks) / double(c.awake_sphere_steps) : 0.0;
   st.sleeps = c.sleeps;
   st.wakes = c.wakes;
   st.asleep_at_end = n - world.awake_count();

@@ -70,6 +70,7 @@ int World::add(const Vec3& x, const Vec3& v, double radius, double density) {
   still_time_.push_back(0.0);
   awake_since_.push_back(time_);
   anchor_.push_back(x);
+  lists_.add_sphere();
   ++awake_count_;
   r_max_ = std::max(r_max_, radius);
   const double weight_impulse = mass * settings_.gravity.norm() * settings_.dt;
@@ -94,6 +95,10 @@ void World::set_awake(int i, bool awake) {
   } else {
     v_[i].setZero();
     w_[i].setZero();
+    // Asleep, it still starts the next step with gravity's speed: within the skin at that speed or
+    // a sleeper outside it.
+    if (lists_.built() && !lists_.update_within(i, x_[i], speed_bound(i), settings_.dt, kSlopRel * r_[i]))
+      lists_.add_sleeper_outside(i);
     --awake_count_;
     ++counters_.sleeps;
     if (!pending_flag_[i]) {
@@ -153,6 +158,84 @@ void World::for_each_near(const Vec3& x, double reach, F&& f) const {
   bins_.for_each_moving(x, reach, visit);
 }
 
+template <class F>
+void World::for_each_candidate(std::int32_t a, double reach, F&& f) const {
+  if (!lists_on_ || !lists_.walks_list(a)) {
+    for_each_near(x_[a], reach, f);
+    return;
+  }
+  const Vec3& x = x_[a];
+  const double reach2 = reach * reach;
+  lists_.for_each_listed(a, [&](std::int32_t b) {
+    if (!lists_.within(b)) return;  // it is on the grid of those outside
+    const double d2 = (x - x_[b]).squaredNorm();
+    if (d2 < reach2) f(b, d2);
+  });
+  bins_.for_each_outside(x, reach, [&](const SphereBins::Entry& e) {
+    const double dx = x.x() - e.x, dy = x.y() - e.y, dz = x.z() - e.z;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 < reach2) f(e.id, d2);
+  });
+}
+
+double World::speed_bound(std::int32_t i) const {
+  return std::max(v_[i].norm(), w_[i].norm() * r_[i]) + settings_.gravity.norm() * settings_.dt;
+}
+
+// The lists are built again when the slow spheres that cannot walk a list (outside the skin, woken
+// or added since the build) and the sleepers outside the skin are more than an eighth of the awake
+// bed: each of them costs a scan of the cell grid (or of the grid of those outside) every step. A
+// sphere moving more than kSlowStepRel of the skin per step (the rain) would leave the skin within
+// a few steps of a build, so it does not count.
+void World::prepare_lists() {
+  constexpr double kSlowStepRel = 0.05;
+  lists_on_ = settings_.neighbour_lists;
+  if (!lists_on_) return;
+  const double dt = settings_.dt;
+  bool build = !lists_.built();
+  if (!build) {
+    std::size_t slow_scanning = 0;
+    for (std::int32_t i : awake_ids_) {
+      const double speed = speed_bound(i);
+      const bool in = lists_.update_within(i, x_[i], speed, dt, kSlopRel * r_[i]);
+      if (!(in && lists_.walks_list(i)) && speed * dt < kSlowStepRel * lists_.skin()) ++slow_scanning;
+    }
+    build = slow_scanning + lists_.sleepers_outside(awake_).size() > awake_ids_.size() / 8 + 32;
+  }
+  if (build) build_lists();
+  outside_ids_.clear();
+  for (std::int32_t i : awake_ids_) {
+    if (!lists_.within(i)) outside_ids_.push_back(i);
+    counters_.list_walks += lists_.walks_list(i);
+  }
+  for (std::int32_t i : lists_.sleepers_outside(awake_))
+    if (!lists_.within(i)) outside_ids_.push_back(i);
+  bins_.set_outside(outside_ids_, x_, r_);
+}
+
+// Every awake sphere's list: the spheres within r_a + r_b + skin, in ascending order.
+void World::build_lists() {
+  ++counters_.list_builds;
+  const double skin = settings_.list_skin > 0 ? settings_.list_skin : 0.5 * r_max_;
+  lists_.begin_build(x_, skin);
+  std::vector<std::int32_t> flat;
+  auto list_of = [&](std::int32_t a, std::vector<std::int32_t>& out) {
+    const std::size_t begin = out.size();
+    out.push_back(a);
+    out.push_back(0);  // the count, filled below
+    for_each_near(x_[a], r_[a] + r_max_ + skin, [&](std::int32_t b, double d2) {
+      const double range = r_[a] + r_[b] + skin;
+      if (b != a && d2 < range * range) out.push_back(b);
+    });
+    std::sort(out.begin() + static_cast<std::ptrdiff_t>(begin + 2), out.end());
+    out[begin + 1] = static_cast<std::int32_t>(out.size() - begin - 2);
+  };
+  for_awake_in_parallel(list_of, flat);
+  for (std::size_t k = 0; k < flat.size(); k += 2 + static_cast<std::size_t>(flat[k + 1]))
+    lists_.add_list(flat[k], flat.data() + k + 2, flat.data() + k + 2 + flat[k + 1]);
+  for (std::int32_t i : awake_ids_) lists_.update_within(i, x_[i], speed_bound(i), settings_.dt, kSlopRel * r_[i]);
+}
+
 // A moving sphere wakes the sleeping spheres it is about to touch when it is fast (an impact), and
 // those resting on it as soon as it moves at all (their support is going).
 void World::wake_touched() {
@@ -163,7 +246,7 @@ void World::wake_touched() {
     if (speed <= settings_.sleep_speed) return;
     const bool impact = speed > settings_.wake_speed;
     const double slop = kSlopRel * r_[i];
-    for_each_near(x_[i], reach(r_[i], speed, 0.0), [&](std::int32_t j, double d2) {
+    for_each_candidate(i, reach(r_[i], speed, 0.0), [&](std::int32_t j, double d2) {
       if (awake_[j]) return;
       if (!impact && x_[j].z() <= x_[i].z()) return;
       const double touch = r_[i] + r_[j] + speed * dt + slop;
@@ -217,15 +300,22 @@ void World::find_contacts() {
     c.lever_b = b >= 0 ? r_[b] + 0.5 * gap : 0.0;
     c.mu = mu;
     const double approach = sphere_contact_velocity(c).dot(n);
+    // The approach before this step's gravity: the speed the impact happens at. Bouncing with
+    // -e times the approach after it would hand every bounce g dt of extra speed, and a rattler
+    // slower than e g dt / (1 - e) (0.06 m/s for glass at the default step) would gain energy with
+    // each bounce and never settle.
+    const bool b_falls = b >= 0 && awake_[b];
+    const double approach_before = approach - (b_falls ? 0.0 : dt * settings_.gravity.dot(n));
     // An impact that closes the gap within the step bounces with -e u_n; anything slower may close
     // the open gap but not push in.
-    c.impact = approach < -settings_.bounce_threshold && approach * dt + gap < 0;
-    c.target = c.impact ? -e * approach : -std::max(gap, 0.0) / dt;
+    c.impact = approach_before < -settings_.bounce_threshold && approach * dt + gap < 0;
+    c.target = c.impact ? -e * approach_before : -std::max(gap, 0.0) / dt;
     return c;
   };
   auto contacts_of = [&](std::int32_t a, std::vector<Contact>& out) {
     const double speed_a = v_[a].norm();
-    for_each_near(x_[a], reach(r_[a], speed_a, v_max_), [&](std::int32_t b, double dist2) {
+    const std::size_t first = out.size();
+    for_each_candidate(a, reach(r_[a], speed_a, v_max_), [&](std::int32_t b, double dist2) {
       if (b == a || (awake_[b] && b < a)) return;
       const double speed_b = awake_[b] ? v_[b].norm() : 0.0;
       const double dist = std::sqrt(dist2);
@@ -234,6 +324,11 @@ void World::find_contacts() {
       // Coincident centres (never in a pour): separate along +z.
       const Vec3 n = dist > 0 ? Vec3((x_[a] - x_[b]) / dist) : Vec3(0, 0, 1);
       out.push_back(make_contact(a, b, n, gap, settings_.friction_pp, settings_.restitution_pp));
+    });
+    // Sleeping partners (the support) first, then awake ones, each in order of index: the same
+    // whether they came from a list or the grid.
+    std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), [&](const Contact& p, const Contact& q) {
+      return awake_[p.b] != awake_[q.b] ? awake_[p.b] < awake_[q.b] : p.b < q.b;
     });
     const double wall_reach = r_[a] + speed_a * dt + kSlopRel * r_[a];
     for (std::size_t k = 0; k < walls_.walls.size(); ++k) {
@@ -473,6 +568,7 @@ int World::sweep_limit() const {
 void World::step() {
   const double dt = settings_.dt;
   refresh_bins();
+  prepare_lists();
   wake_touched();
   v_max_ = 0.0;
   for (std::int32_t i : awake_ids_) {
@@ -508,6 +604,7 @@ double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
   // found again while overlaps remain, a few rounds at most.
   constexpr int kRounds = 5;
   for (int i = 0; i < size(); ++i) set_awake(i, true);
+  lists_on_ = false;
   awake_ids_.resize(size());
   std::iota(awake_ids_.begin(), awake_ids_.end(), 0);
   double worst = 0.0;

@@ -25,6 +25,7 @@
 #include "core/vec.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/rigid/contact_solver.hpp"
+#include "packers/rigid/neighbour_lists.hpp"
 #include "packers/rigid/sphere_bins.hpp"
 
 namespace packbed::rigid {
@@ -53,6 +54,10 @@ struct WorldSettings {
   double wake_speed = 0.01;   // [m/s] an awake sphere this fast wakes the sleeping spheres it touches
   // Threads for contact finding and the sweeps; the result does not depend on the count.
   int threads = 1;
+  // Verlet neighbour lists for contact finding (neighbour_lists.hpp); the contacts, and so the
+  // packing, are the same without them.
+  bool neighbour_lists = true;
+  double list_skin = 0.0;  // [m] 0: half the largest radius
 };
 
 // Counters a caller reports.
@@ -66,6 +71,8 @@ struct WorldCounters {
   std::int64_t awake_sphere_steps = 0;
   std::int64_t wakes = 0, sleeps = 0;
   std::int64_t projections = 0;      // overlap projections during the steps
+  std::int64_t list_builds = 0;      // neighbour list builds
+  std::int64_t list_walks = 0;       // awake spheres that walked their list, summed over steps
   double max_overlap_rel = 0.0;      // largest overlap / own diameter after a step's projection
 };
 
@@ -130,6 +137,13 @@ class World {
 
   void refresh_bins();
   void rebuild_moving();
+  // Which awake spheres are within the neighbour lists' skin this step, the lists built again when
+  // too many slow spheres are outside it, and the grid of the spheres outside.
+  void prepare_lists();
+  void build_lists();
+  // The largest speed an awake sphere's surface reaches this step: the wake test's speed before
+  // gravity, the contacts' after.
+  double speed_bound(std::int32_t i) const;
   void wake_touched();
   void find_contacts();
   void warm_start();
@@ -147,6 +161,11 @@ class World {
   // f(id, squared distance) for the spheres (awake or asleep) within reach of x.
   template <class F>
   void for_each_near(const Vec3& x, double reach, F&& f) const;
+  // The same for awake sphere a at its position, from its neighbour list when it walks one: every
+  // sphere within reach whose pair with a can touch within the step (see neighbour_lists.hpp), and
+  // perhaps others.
+  template <class F>
+  void for_each_candidate(std::int32_t a, double reach, F&& f) const;
   template <class T, class F>
   void for_awake_in_parallel(F&& f, std::vector<T>& out) const;
   // Largest centre distance at which an awake sphere of radius r and speed v can touch anything
@@ -175,6 +194,9 @@ class World {
   std::vector<char> in_resting_, pending_flag_;
   std::vector<std::int32_t> pending_, moving_ids_;
   int resting_count_ = 0, resting_stale_ = 0;  // resting spheres at the rebuild, and woken since
+  NeighbourLists lists_;
+  bool lists_on_ = false;  // this step's contacts come from the lists
+  std::vector<std::int32_t> outside_ids_;
 
   std::vector<Contact> contacts_;  // grouped by a, ascending
   std::vector<Contact> prev_;  // last step's contacts, for warm starting

@@ -15,6 +15,8 @@ void SphereBins::rebuild(const Vec3& lo, const Vec3& hi, double cell, std::size_
   fill(resting, x, r, resting_start_, resting_);
   moving_start_.assign(resting_start_.size(), 0);
   moving_.clear();
+  outside_start_.assign(resting_start_.size(), 0);
+  outside_.clear();
 }
 
 // Counting sort of the ids by cell, ascending id order kept within a cell.

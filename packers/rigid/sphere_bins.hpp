@@ -25,12 +25,22 @@ class SphereBins {
 
   // New box around `lo`..`hi` (cells of edge `cell`, capped for `spheres` spheres:
   // geometry/cell_grid.hpp capped_cell_counts) with the given
-  // resting spheres; empties the moving list.
+  // resting spheres; empties the moving and outside lists.
   void rebuild(const Vec3& lo, const Vec3& hi, double cell, std::size_t spheres, const std::vector<std::int32_t>& resting,
                const std::vector<Vec3>& x, const std::vector<double>& r);
 
   void set_moving(const std::vector<std::int32_t>& moving, const std::vector<Vec3>& x, const std::vector<double>& r) {
     fill(moving, x, r, moving_start_, moving_);
+  }
+
+  // The third list: the spheres outside the skin of the neighbour lists, which the spheres that walk
+  // their lists scan apart (neighbour_lists.hpp).
+  void set_outside(const std::vector<std::int32_t>& outside, const std::vector<Vec3>& x, const std::vector<double>& r) {
+    fill(outside, x, r, outside_start_, outside_);
+  }
+  template <class F>
+  void for_each_outside(const Vec3& x, double reach, F&& f) const {
+    if (!outside_.empty()) scan(outside_start_, outside_, x, reach, f);
   }
 
   // The moving spheres in cell order.
@@ -77,8 +87,8 @@ class SphereBins {
   double cell_ = 1.0;
   int dims_[3] = {1, 1, 1};
   // Cell c holds entries[start[c] .. start[c+1]).
-  std::vector<std::int32_t> resting_start_{0, 0}, moving_start_{0, 0};
-  std::vector<Entry> resting_, moving_;
+  std::vector<std::int32_t> resting_start_{0, 0}, moving_start_{0, 0}, outside_start_{0, 0};
+  std::vector<Entry> resting_, moving_, outside_;
   std::vector<std::int32_t> cell_of_, cursor_;  // scratch of fill
 };
 

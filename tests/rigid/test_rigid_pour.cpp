@@ -64,6 +64,9 @@ void require_valid(const Scene& s, const RigidResult& res) {
   INFO(s.inserts.count << " tubes, " << s.plates.count << " plates, t = " << s.inserts.thickness);
   INFO("steps " << res.stats.steps << ", sweeps/step " << res.stats.mean_sweeps_per_step << ", awake "
                 << res.stats.mean_awake_fraction << ", unconverged " << res.stats.unconverged_steps);
+  std::string warnings;
+  for (const std::string& w : res.stats.warnings) warnings += w + "; ";
+  INFO("warnings: " << warnings);
   CHECK(res.stats.settled);
   CHECK(res.stats.inserted == res.stats.requested);
   CHECK(c.outside == 0);
