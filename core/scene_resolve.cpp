@@ -270,6 +270,15 @@ double outer_face_radius(const Scene& scene) {
   return scene.container.diameter / 2 - t / 2;
 }
 
+void check_insertion_slab(const Scene& s) {
+  const DemParameters& d = s.dem;
+  if (!(d.insertion_z_min < d.insertion_z_max))
+    throw InputError("dem.insertion_z_max", "must exceed dem.insertion_z_min (" + num(d.insertion_z_min) + " m)");
+  if (d.insertion_z_max > s.container.height)
+    throw InputError("dem.insertion_z_max",
+                     num(d.insertion_z_max) + " m is above the container top " + num(s.container.height) + " m");
+}
+
 Material dem_material(const Material& material, const DemParameters& dem) {
   Material m = material;
   m.youngs_modulus *= dem.stiffness_scale;

@@ -58,6 +58,11 @@ constexpr double kMaxRayleighFraction = 0.2;
 // library caller may have edited a resolved scene), one rule for both.
 void check_dem_parameters(const Scene& scene);
 
+// The rain slab's own rule, for a slab placed by resolve or given by the scene: dem.insertion_z_min
+// below dem.insertion_z_max, and that inside the container. InputError with the key. resolve() runs
+// it on the scene's slab, and the pours (packers/pour insertion_slab) on the scene they are given.
+void check_insertion_slab(const Scene& scene);
+
 // Stage one of resolve(): everything except the particle count from a fill height (and the default
 // count), the DEM rain slab and the cell checks. Call resolve() (geometry/scene_plan.hpp) instead.
 Scene resolve_values(Scene raw);

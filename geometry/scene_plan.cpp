@@ -91,10 +91,7 @@ void resolve_dem_slab(Scene& s, const ScenePlan& plan) {
                                  "] m, above the expected bed height " + num(bed) + " m",
                              {"dem", "rigid"}});
   }
-  if (!(d.insertion_z_min < d.insertion_z_max))
-    throw InputError("dem.insertion_z_max", "must exceed dem.insertion_z_min (" + num(d.insertion_z_min) + " m)");
-  if (d.insertion_z_max > H)
-    throw InputError("dem.insertion_z_max", num(d.insertion_z_max) + " m is above the container top " + num(H) + " m");
+  check_insertion_slab(s);
 }
 
 }  // namespace

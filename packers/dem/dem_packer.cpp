@@ -38,8 +38,6 @@ void check_inputs(const Scene& scene, const std::vector<double>& radii, int thre
   check_dem_parameters(scene);
   // What resolve() fills in (the skin; the rain slab is pour::insertion_slab's check).
   if (!(scene.dem.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
-  if (scene.dem.insertion_z_max != 0 && scene.dem.insertion_z_max <= scene.dem.insertion_z_min)
-    throw InputError("dem.insertion_z_max", "must be above dem.insertion_z_min");
 }
 
 // dt from the scene (explicit, or a fraction of the Rayleigh time of the smallest sphere). A step

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/input_error.hpp"
+#include "core/scene_resolve.hpp"
 #include "geometry/cell_grid.hpp"
 
 namespace packbed::pour {
@@ -11,7 +12,10 @@ namespace packbed::pour {
 InsertionSlab insertion_slab(const Scene& scene, const std::vector<double>& radii) {
   const DemParameters& prm = scene.dem;
   InsertionSlab slab{prm.insertion_z_min, prm.insertion_z_max};
-  if (prm.insertion_z_max > 0) return slab;
+  if (prm.insertion_z_max > 0) {
+    check_insertion_slab(scene);
+    return slab;
+  }
   if (prm.pouring == DemParameters::Pouring::rain)
     throw InputError("dem.insertion_z_max", "a rain pour needs its insertion slab (resolve() places it above the expected bed)");
   double solid_volume = 0.0, r_max = 0.0;

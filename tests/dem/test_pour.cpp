@@ -180,6 +180,9 @@ TEST_CASE("dem_pack takes its rain slab and skin from the resolved scene only", 
   scene.dem.insertion_z_min = scene.dem.insertion_z_max = 0;  // as if never resolved: no rule of its own
   CHECK(key_of(scene) == "dem.insertion_z_max");
   scene = small_pour_scene(DemParameters::Pouring::rain, 10);
+  std::swap(scene.dem.insertion_z_min, scene.dem.insertion_z_max);  // edited after resolve: upside down
+  CHECK(key_of(scene) == "dem.insertion_z_max");
+  scene = small_pour_scene(DemParameters::Pouring::rain, 10);
   scene.dem.skin = 0;
   CHECK(key_of(scene) == "dem.skin");
   scene = small_pour_scene(DemParameters::Pouring::rain, 10);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/input_error.hpp"
 #include "geometry/scene_plan.hpp"
 #include "core/size_distribution.hpp"
 #include "geometry/wall_set.hpp"
@@ -187,4 +188,16 @@ TEST_CASE("rigid: a pour cut short by rigid.max_time is reported unsettled, with
     named = named || (w.find("not settled") != std::string::npos && w.find("rigid.sweeps_per_layer (now 1)") != std::string::npos &&
                       w.find("rigid.max_sweeps (now 10)") != std::string::npos);
   CHECK(named);
+}
+
+TEST_CASE("rigid: a rain slab edited upside down after resolve is refused with its key", "[unit]") {
+  Scene s = small_scene(0.04, 1, 0, 0.0, poly(), 50);
+  std::swap(s.dem.insertion_z_min, s.dem.insertion_z_max);
+  std::string key = "none";
+  try {
+    pour(s);
+  } catch (const InputError& e) {
+    key = e.key();
+  }
+  CHECK(key == "dem.insertion_z_max");
 }
