@@ -73,6 +73,7 @@ nlohmann::json rigid_json(const RigidStats& s) {
           {"requested", s.requested},
           {"threads_used", s.threads_used},
           {"neighbour_list_builds", s.neighbour_list_builds},
+          {"final_projection_sweeps", s.final_projection_sweeps},
           {"list_walk_fraction", s.list_walk_fraction},
           {"mean_solves_per_contact", s.mean_solves_per_contact},
           {"sleep_speed_m_s", s.sleep_speed},

@@ -96,6 +96,7 @@ void collect(rigid::World& world, RigidResult& result) {
   st.final_kinetic_energy = world.kinetic_energy();
   st.max_overlap_rel_run = world.max_overlap_rel();
   st.final_max_overlap_rel = world.remove_overlaps(kFinalOverlapRel, kFinalSweeps);
+  st.final_projection_sweeps = c.final_sweeps;
   if (st.final_max_overlap_rel > kFinalOverlapRel)
     st.warnings.push_back("overlaps left after the final projection: largest " + fmt(st.final_max_overlap_rel) +
                           " of the radius (above " + fmt(kFinalOverlapRel) + ")");

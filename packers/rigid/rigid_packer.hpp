@@ -28,6 +28,7 @@ struct RigidStats {
   double mean_solves_per_contact = 0.0; // contact updates per step over contacts (sweeps skip converged ones)
   int threads_used = 1;
   std::int64_t neighbour_list_builds = 0;
+  std::int64_t final_projection_sweeps = 0;  // of the final overlap removal
   double list_walk_fraction = 0.0;      // of the awake spheres' steps, those that found contacts from a list
   std::int64_t sleeps = 0, wakes = 0;
   std::int64_t asleep_at_end = 0;       // before the final overlap removal

@@ -480,9 +480,10 @@ void World::store_solver() {
   }
 }
 
-void World::project_overlaps(int sweeps, double tolerance_rel) {
+bool World::project_overlaps(int sweeps, double tolerance_rel) {
+  bool moved = false;
   for (int s = 0; s < sweeps; ++s) {
-    bool moved = false;
+    moved = false;
     for (const Contact& c : contacts_) {
       const int a = c.a;
       const double wa = inv_mass_[a];
@@ -510,6 +511,63 @@ void World::project_overlaps(int sweeps, double tolerance_rel) {
     }
     if (!moved) break;
   }
+  return moved;
+}
+
+int World::project_sweeps(int sweeps, double tolerance_rel) {
+  int s = 0;
+  while (s < sweeps) {
+    ++s;
+    if (!project_overlaps(1, tolerance_rel)) break;
+  }
+  return s;
+}
+
+// At the end of a pour the bed is compressed a little everywhere (what the unconverged sweeps left).
+// Pushing both spheres of a pair apart moves that excess up one layer per sweep, with every contact
+// of a deep bed overlapping again in every sweep; the full-size g 6 x 16 bed was left at 1.3e-5 r
+// after 25,000 such sweeps, and at 1e-9 r by 2,914 of these after them. Swept bottom-up (by the lower sphere's height) with only the upper
+// sphere moved, and walls pushing their sphere off, the excess rises to the free top of the bed
+// within a sweep. That alone cannot part two spheres side by side between walls (the lower one
+// never moves), so each upward sweep is followed by one of project_overlaps. Returns the sweeps run.
+int World::project_upward(int sweeps, double tolerance_rel) {
+  std::vector<std::int32_t> order(contacts_.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto low = [&](const Contact& c) { return c.b >= 0 ? std::min(x_[c.a].z(), x_[c.b].z()) : x_[c.a].z(); };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::int32_t p, std::int32_t q) { return low(contacts_[p]) < low(contacts_[q]); });
+  int s = 0;
+  while (s < sweeps) {
+    ++s;
+    bool moved = false;
+    for (const std::int32_t k : order) {
+      const Contact& c = contacts_[k];
+      const int a = c.a;
+      if (c.b >= 0) {
+        const int b = c.b;
+        const Vec3 d = x_[a] - x_[b];
+        const double dist = d.norm();
+        const double clearance = tolerance_rel * std::min(r_[a], r_[b]);
+        const double overlap = r_[a] + r_[b] - dist;
+        if (overlap <= clearance || dist == 0) continue;
+        // Out to a gap of half the tolerance: a push to exactly touching is undone by round-off.
+        const Vec3 push = (overlap + 0.5 * clearance) * d / dist;
+        if (x_[a].z() >= x_[b].z())
+          x_[a] += push;
+        else
+          x_[b] -= push;
+      } else {
+        const WallPoint wp = closest_point(walls_.walls[-1 - c.b], x_[a]);
+        const double overlap = r_[a] - wp.distance;
+        if (overlap <= tolerance_rel * r_[a]) continue;
+        x_[a] += (overlap + 0.5 * tolerance_rel * r_[a]) * wp.normal;
+      }
+      moved = true;
+    }
+    moved = project_overlaps(1, tolerance_rel) || moved;
+    if (!moved) break;
+  }
+  return s;
 }
 
 // Still means the centre has stayed within sleep_speed x sleep_time of where it was when the
@@ -601,21 +659,23 @@ void World::step() {
 double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
   // Every sphere movable: wake all, list every touching pair and wall once, project. Pushes can
   // press a sphere into one that was not listed (a bed still moving at the end), so the list is
-  // found again while overlaps remain, a few rounds at most.
+  // found again while overlaps remain, a few rounds at most. A bed the plain rounds leave above the
+  // tolerance (a deep one) gets as many rounds more of project_upward.
   constexpr int kRounds = 5;
   for (int i = 0; i < size(); ++i) set_awake(i, true);
   lists_on_ = false;
   awake_ids_.resize(size());
   std::iota(awake_ids_.begin(), awake_ids_.end(), 0);
   double worst = 0.0;
-  for (int round = 0; round < kRounds; ++round) {
+  for (int round = 0; round < 2 * kRounds; ++round) {
     std::vector<Vec3> saved_v = v_;
     for (Vec3& v : v_) v.setZero();
     refresh_bins();
     v_max_ = 0.0;
     find_contacts();
     v_ = std::move(saved_v);
-    project_overlaps(max_sweeps, tolerance_rel);
+    counters_.final_sweeps +=
+        round < kRounds ? project_sweeps(max_sweeps, tolerance_rel) : project_upward(max_sweeps, tolerance_rel);
     worst = max_overlap_rel();
     if (worst <= tolerance_rel) break;
   }

@@ -72,6 +72,7 @@ struct WorldCounters {
   std::int64_t wakes = 0, sleeps = 0;
   std::int64_t projections = 0;      // overlap projections during the steps
   std::int64_t list_builds = 0;      // neighbour list builds
+  std::int64_t final_sweeps = 0;     // sweeps of the final overlap removal, over its rounds
   std::int64_t list_walks = 0;       // awake spheres that walked their list, summed over steps
   double max_overlap_rel = 0.0;      // largest overlap / own diameter after a step's projection
 };
@@ -155,7 +156,14 @@ class World {
   void store_solver();
   // u = relative velocity of a's surface point.
   Vec3 sphere_contact_velocity(const Contact& c) const;
-  void project_overlaps(int sweeps, double tolerance);
+  // Returns whether the last sweep still moved a sphere.
+  bool project_overlaps(int sweeps, double tolerance);
+  // project_overlaps one sweep at a time; returns the sweeps run.
+  int project_sweeps(int sweeps, double tolerance);
+  // The final projection's sweeps for a bed project_sweeps leaves above the tolerance: the contacts
+  // bottom-up, each moving only its upper sphere, then one sweep of project_overlaps; returns the
+  // sweeps run.
+  int project_upward(int sweeps, double tolerance);
   void update_sleep();
   void set_awake(int i, bool awake);
   // f(id, squared distance) for the spheres (awake or asleep) within reach of x.

@@ -233,3 +233,23 @@ TEST_CASE("rigid: an awake column of 30 spheres gets the sweeps of 30 layers and
   CHECK(fixed > 9.81 * 1e-4);  // more than one step's gravity left unbalanced
   CHECK(deep < 0.25 * fixed);
 }
+
+TEST_CASE("rigid: the final projection frees a compressed column of 60 spheres, which plain sweeps cannot",
+          "[physics]") {
+  // Every contact of a column in a snug tube overlaps by 1e-3 r. Pushing both spheres of a pair apart
+  // moves the excess up one layer per sweep: five rounds of 50 such sweeps leave the column
+  // compressed. The upward rounds that follow free it, and the column then stands at its exact
+  // height, the top centre at r + 59 x 2r.
+  constexpr int layers = 60;
+  WallSet tube;
+  tube.radius = 1.02 * r;
+  tube.height = 1.0;
+  tube.walls = {Floor{}, OuterWall{1.02 * r}};
+  World world(tube, settings(1e-4, 0.19, 0.5));
+  const double pitch = 2 * r - 1e-3 * r;
+  for (int k = 0; k < layers; ++k) world.add(Vec3(0, 0, r - 1e-3 * r + pitch * k), Vec3::Zero(), r, rho);
+  const double worst = world.remove_overlaps(1e-9, 50);
+  CHECK(worst <= 1e-9);
+  CHECK(world.counters().final_sweeps > 5 * 50);  // the plain rounds ran out, the upward ones finished
+  CHECK(world.position(layers - 1).z() == Approx(r + (layers - 1) * 2 * r).epsilon(1e-7));
+}
