@@ -480,6 +480,25 @@ void World::store_solver() {
   }
 }
 
+// Out to a gap of half the tolerance: a push to exactly touching is undone by round-off.
+double World::pair_push(const Contact& c, double tolerance_rel, Vec3& n) const {
+  const Vec3 d = x_[c.a] - x_[c.b];
+  const double dist = d.norm();
+  const double overlap = r_[c.a] + r_[c.b] - dist;
+  const double clearance = tolerance_rel * std::min(r_[c.a], r_[c.b]);
+  if (overlap <= clearance || dist == 0) return 0.0;
+  n = d / dist;
+  return overlap + 0.5 * clearance;
+}
+
+bool World::push_off_wall(const Contact& c, double tolerance_rel) {
+  const WallPoint wp = closest_point(walls_.walls[-1 - c.b], x_[c.a]);
+  const double overlap = r_[c.a] - wp.distance;
+  if (overlap <= tolerance_rel * r_[c.a]) return false;
+  x_[c.a] += (overlap + 0.5 * tolerance_rel * r_[c.a]) * wp.normal;
+  return true;
+}
+
 bool World::project_overlaps(int sweeps, double tolerance_rel) {
   bool moved = false;
   for (int s = 0; s < sweeps; ++s) {
@@ -490,21 +509,13 @@ bool World::project_overlaps(int sweeps, double tolerance_rel) {
       if (c.b >= 0) {
         const int b = c.b;
         const double wb = contact_inverse_mass(b);
-        const Vec3 d = x_[a] - x_[b];
-        const double dist = d.norm();
-        const double overlap = r_[a] + r_[b] - dist;
-        const double clearance = tolerance_rel * std::min(r_[a], r_[b]);
-        if (overlap <= clearance || dist == 0) continue;
-        // Out to a gap of half the tolerance: a push to exactly touching is undone by round-off.
-        const Vec3 n = d / dist;
-        const double push = overlap + 0.5 * clearance;
+        Vec3 n;
+        const double push = pair_push(c, tolerance_rel, n);
+        if (push == 0) continue;
         x_[a] += (wa / (wa + wb)) * push * n;
         x_[b] -= (wb / (wa + wb)) * push * n;
-      } else {
-        const WallPoint wp = closest_point(walls_.walls[-1 - c.b], x_[a]);
-        const double overlap = r_[a] - wp.distance;
-        if (overlap <= tolerance_rel * r_[a]) continue;
-        x_[a] += (overlap + 0.5 * tolerance_rel * r_[a]) * wp.normal;
+      } else if (!push_off_wall(c, tolerance_rel)) {
+        continue;
       }
       moved = true;
       ++counters_.projections;
@@ -545,22 +556,15 @@ int World::project_upward(int sweeps, double tolerance_rel) {
       const int a = c.a;
       if (c.b >= 0) {
         const int b = c.b;
-        const Vec3 d = x_[a] - x_[b];
-        const double dist = d.norm();
-        const double clearance = tolerance_rel * std::min(r_[a], r_[b]);
-        const double overlap = r_[a] + r_[b] - dist;
-        if (overlap <= clearance || dist == 0) continue;
-        // Out to a gap of half the tolerance: a push to exactly touching is undone by round-off.
-        const Vec3 push = (overlap + 0.5 * clearance) * d / dist;
+        Vec3 n;
+        const double push = pair_push(c, tolerance_rel, n);
+        if (push == 0) continue;
         if (x_[a].z() >= x_[b].z())
-          x_[a] += push;
+          x_[a] += push * n;
         else
-          x_[b] -= push;
-      } else {
-        const WallPoint wp = closest_point(walls_.walls[-1 - c.b], x_[a]);
-        const double overlap = r_[a] - wp.distance;
-        if (overlap <= tolerance_rel * r_[a]) continue;
-        x_[a] += (overlap + 0.5 * tolerance_rel * r_[a]) * wp.normal;
+          x_[b] -= push * n;
+      } else if (!push_off_wall(c, tolerance_rel)) {
+        continue;
       }
       moved = true;
     }

@@ -158,6 +158,11 @@ class World {
   Vec3 sphere_contact_velocity(const Contact& c) const;
   // Returns whether the last sweep still moved a sphere.
   bool project_overlaps(int sweeps, double tolerance);
+  // A pair contact's overlap beyond tolerance_rel x the smaller radius, as the push that parts it
+  // (0 if none) along n (from b to a).
+  double pair_push(const Contact& c, double tolerance_rel, Vec3& n) const;
+  // Pushes a wall contact's sphere off the wall if it overlaps beyond tolerance_rel x its radius.
+  bool push_off_wall(const Contact& c, double tolerance_rel);
   // project_overlaps one sweep at a time; returns the sweeps run.
   int project_sweeps(int sweeps, double tolerance);
   // The final projection's sweeps for a bed project_sweeps leaves above the tolerance: the contacts
