@@ -158,11 +158,17 @@ TEST_CASE("rigid: friction matters: a nearly frictionless pour packs denser than
     for (std::size_t i = 0; i < n; ++i) sum += z[i];
     return sum / n;
   };
-  Scene rough = small_scene(0.04, 0, 0, 0.0, mono(3e-3), 500, 3);
-  Scene smooth = rough;
-  rough.particle_particle.friction = rough.particle_wall.friction = 0.5;
-  smooth.particle_particle.friction = smooth.particle_wall.friction = 0.02;
-  CHECK(solid_height(smooth) < solid_height(rough));
+  // Three seeds a side: one pour of 500 spheres is chaotic enough to flip the order on its own.
+  double smooth_sum = 0.0, rough_sum = 0.0;
+  for (std::uint64_t seed : {3, 4, 5}) {
+    Scene rough = small_scene(0.04, 0, 0, 0.0, mono(3e-3), 500, seed);
+    Scene smooth = rough;
+    rough.particle_particle.friction = rough.particle_wall.friction = 0.5;
+    smooth.particle_particle.friction = smooth.particle_wall.friction = 0.02;
+    smooth_sum += solid_height(smooth);
+    rough_sum += solid_height(rough);
+  }
+  CHECK(smooth_sum < rough_sum);
 }
 
 TEST_CASE("rigid: a pour of 100,000 spheres settles without overlap", "[slow]") {
