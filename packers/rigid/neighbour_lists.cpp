@@ -5,8 +5,6 @@
 namespace packbed::rigid {
 
 void NeighbourLists::add_sphere() {
-  origin_.push_back(Vec3::Zero());
-  has_origin_.push_back(0);
   listed_.push_back(0);
   within_.push_back(0);
   sleeper_outside_.push_back(0);
@@ -18,7 +16,6 @@ void NeighbourLists::begin_build(const std::vector<Vec3>& x, double skin) {
   built_ = true;
   skin_ = skin;
   origin_ = x;
-  std::fill(has_origin_.begin(), has_origin_.end(), 1);
   std::fill(listed_.begin(), listed_.end(), 0);
   std::fill(within_.begin(), within_.end(), 1);
   std::fill(list_begin_.begin(), list_begin_.end(), 0);

@@ -37,7 +37,9 @@ class NeighbourLists {
   // Whether sphere i at x, moving no faster than `speed`, is within the skin for a step of dt;
   // recorded for within() until the next call for i.
   bool update_within(std::int32_t i, const Vec3& x, double speed, double dt, double slop) {
-    const bool in = has_origin_[i] && (x - origin_[i]).norm() + speed * dt + slop <= 0.5 * skin_;
+    // Spheres are only ever appended, so those added since the build have no origin.
+    const bool in = static_cast<std::size_t>(i) < origin_.size() &&
+                    (x - origin_[i]).norm() + speed * dt + slop <= 0.5 * skin_;
     within_[i] = in ? 1 : 0;
     return in;
   }
@@ -62,8 +64,8 @@ class NeighbourLists {
  private:
   double skin_ = 0.0;
   bool built_ = false;
-  std::vector<Vec3> origin_;
-  std::vector<char> has_origin_, listed_, within_, sleeper_outside_;
+  std::vector<Vec3> origin_;  // of the spheres present at the build
+  std::vector<char> listed_, within_, sleeper_outside_;
   std::vector<std::int32_t> list_begin_, list_end_, ids_;
   std::vector<std::int32_t> sleepers_outside_;
 };

@@ -45,6 +45,16 @@ bool wall_within(const Wall& wall, const Vec3& x, double reach) {
   return std::visit(Near{x, reach}, wall);
 }
 
+// A visitor of grid entries that calls f(id, squared centre distance) for those within reach of x.
+template <class F>
+auto within_reach(const Vec3& x, double reach, F& f) {
+  return [&x, &f, reach2 = reach * reach](const SphereBins::Entry& e) {
+    const double dx = x.x() - e.x, dy = x.y() - e.y, dz = x.z() - e.z;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 < reach2) f(e.id, d2);
+  };
+}
+
 }  // namespace
 
 World::World(WallSet walls, const WorldSettings& settings) : walls_(std::move(walls)), settings_(settings) {
@@ -146,12 +156,7 @@ void World::rebuild_moving() {
 // `reach` of x.
 template <class F>
 void World::for_each_near(const Vec3& x, double reach, F&& f) const {
-  const double reach2 = reach * reach;
-  auto visit = [&](const SphereBins::Entry& e) {
-    const double dx = x.x() - e.x, dy = x.y() - e.y, dz = x.z() - e.z;
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    if (d2 < reach2) f(e.id, d2);
-  };
+  const auto visit = within_reach(x, reach, f);
   bins_.for_each_resting(x, reach, [&](const SphereBins::Entry& e) {
     if (in_resting_[e.id]) visit(e);
   });
@@ -171,11 +176,7 @@ void World::for_each_candidate(std::int32_t a, double reach, F&& f) const {
     const double d2 = (x - x_[b]).squaredNorm();
     if (d2 < reach2) f(b, d2);
   });
-  bins_.for_each_outside(x, reach, [&](const SphereBins::Entry& e) {
-    const double dx = x.x() - e.x, dy = x.y() - e.y, dz = x.z() - e.z;
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    if (d2 < reach2) f(e.id, d2);
-  });
+  bins_.for_each_outside(x, reach, within_reach(x, reach, f));
 }
 
 double World::speed_bound(std::int32_t i) const {
@@ -192,6 +193,8 @@ void World::prepare_lists() {
   lists_on_ = settings_.neighbour_lists;
   if (!lists_on_) return;
   const double dt = settings_.dt;
+  // The same vector before and after a build (which empties it).
+  const std::vector<std::int32_t>& sleepers_outside = lists_.sleepers_outside(awake_);
   bool build = !lists_.built();
   if (!build) {
     std::size_t slow_scanning = 0;
@@ -200,7 +203,7 @@ void World::prepare_lists() {
       const bool in = lists_.update_within(i, x_[i], speed, dt, kSlopRel * r_[i]);
       if (!(in && lists_.walks_list(i)) && speed * dt < kSlowStepRel * lists_.skin()) ++slow_scanning;
     }
-    build = slow_scanning + lists_.sleepers_outside(awake_).size() > awake_ids_.size() / 8 + 32;
+    build = slow_scanning + sleepers_outside.size() > awake_ids_.size() / 8 + 32;
   }
   if (build) build_lists();
   outside_ids_.clear();
@@ -208,7 +211,7 @@ void World::prepare_lists() {
     if (!lists_.within(i)) outside_ids_.push_back(i);
     counters_.list_walks += lists_.walks_list(i);
   }
-  for (std::int32_t i : lists_.sleepers_outside(awake_))
+  for (std::int32_t i : sleepers_outside)
     if (!lists_.within(i)) outside_ids_.push_back(i);
   bins_.set_outside(outside_ids_, x_, r_);
 }
@@ -499,37 +502,33 @@ bool World::push_off_wall(const Contact& c, double tolerance_rel) {
   return true;
 }
 
-bool World::project_overlaps(int sweeps, double tolerance_rel) {
+bool World::project_sweep(double tolerance_rel) {
   bool moved = false;
-  for (int s = 0; s < sweeps; ++s) {
-    moved = false;
-    for (const Contact& c : contacts_) {
-      const int a = c.a;
-      const double wa = inv_mass_[a];
-      if (c.b >= 0) {
-        const int b = c.b;
-        const double wb = contact_inverse_mass(b);
-        Vec3 n;
-        const double push = pair_push(c, tolerance_rel, n);
-        if (push == 0) continue;
-        x_[a] += (wa / (wa + wb)) * push * n;
-        x_[b] -= (wb / (wa + wb)) * push * n;
-      } else if (!push_off_wall(c, tolerance_rel)) {
-        continue;
-      }
-      moved = true;
-      ++counters_.projections;
+  for (const Contact& c : contacts_) {
+    const int a = c.a;
+    const double wa = inv_mass_[a];
+    if (c.b >= 0) {
+      const int b = c.b;
+      const double wb = contact_inverse_mass(b);
+      Vec3 n;
+      const double push = pair_push(c, tolerance_rel, n);
+      if (push == 0) continue;
+      x_[a] += (wa / (wa + wb)) * push * n;
+      x_[b] -= (wb / (wa + wb)) * push * n;
+    } else if (!push_off_wall(c, tolerance_rel)) {
+      continue;
     }
-    if (!moved) break;
+    moved = true;
+    ++counters_.projections;
   }
   return moved;
 }
 
-int World::project_sweeps(int sweeps, double tolerance_rel) {
+int World::project_overlaps(int sweeps, double tolerance_rel) {
   int s = 0;
   while (s < sweeps) {
     ++s;
-    if (!project_overlaps(1, tolerance_rel)) break;
+    if (!project_sweep(tolerance_rel)) break;
   }
   return s;
 }
@@ -537,10 +536,11 @@ int World::project_sweeps(int sweeps, double tolerance_rel) {
 // At the end of a pour the bed is compressed a little everywhere (what the unconverged sweeps left).
 // Pushing both spheres of a pair apart moves that excess up one layer per sweep, with every contact
 // of a deep bed overlapping again in every sweep; the full-size g 6 x 16 bed was left at 1.3e-5 r
-// after 25,000 such sweeps, and at 1e-9 r by 2,914 of these after them. Swept bottom-up (by the lower sphere's height) with only the upper
-// sphere moved, and walls pushing their sphere off, the excess rises to the free top of the bed
-// within a sweep. That alone cannot part two spheres side by side between walls (the lower one
-// never moves), so each upward sweep is followed by one of project_overlaps. Returns the sweeps run.
+// after 25,000 such sweeps, and at 1e-9 r by 2,914 of these after them. Swept bottom-up (by the
+// lower sphere's height) with only the upper sphere moved, and walls pushing their sphere off, the
+// excess rises to the free top of the bed within a sweep. That alone cannot part two spheres side
+// by side between walls (the lower one never moves), so each upward sweep is followed by a plain
+// one (project_sweep). Returns the sweeps run.
 int World::project_upward(int sweeps, double tolerance_rel) {
   std::vector<std::int32_t> order(contacts_.size());
   std::iota(order.begin(), order.end(), 0);
@@ -568,7 +568,7 @@ int World::project_upward(int sweeps, double tolerance_rel) {
       }
       moved = true;
     }
-    moved = project_overlaps(1, tolerance_rel) || moved;
+    moved = project_sweep(tolerance_rel) || moved;
     if (!moved) break;
   }
   return s;
@@ -679,7 +679,7 @@ double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
     find_contacts();
     v_ = std::move(saved_v);
     counters_.final_sweeps +=
-        round < kRounds ? project_sweeps(max_sweeps, tolerance_rel) : project_upward(max_sweeps, tolerance_rel);
+        round < kRounds ? project_overlaps(max_sweeps, tolerance_rel) : project_upward(max_sweeps, tolerance_rel);
     worst = max_overlap_rel();
     if (worst <= tolerance_rel) break;
   }

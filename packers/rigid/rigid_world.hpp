@@ -156,17 +156,17 @@ class World {
   void store_solver();
   // u = relative velocity of a's surface point.
   Vec3 sphere_contact_velocity(const Contact& c) const;
-  // Returns whether the last sweep still moved a sphere.
-  bool project_overlaps(int sweeps, double tolerance);
+  // One sweep of mass-weighted pushes over the contacts; returns whether it moved a sphere.
+  bool project_sweep(double tolerance);
+  // Sweeps until one moves nothing, or `sweeps`; returns the sweeps run.
+  int project_overlaps(int sweeps, double tolerance);
   // A pair contact's overlap beyond tolerance_rel x the smaller radius, as the push that parts it
   // (0 if none) along n (from b to a).
   double pair_push(const Contact& c, double tolerance_rel, Vec3& n) const;
   // Pushes a wall contact's sphere off the wall if it overlaps beyond tolerance_rel x its radius.
   bool push_off_wall(const Contact& c, double tolerance_rel);
-  // project_overlaps one sweep at a time; returns the sweeps run.
-  int project_sweeps(int sweeps, double tolerance);
-  // The final projection's sweeps for a bed project_sweeps leaves above the tolerance: the contacts
-  // bottom-up, each moving only its upper sphere, then one sweep of project_overlaps; returns the
+  // The final projection's sweeps for a bed project_overlaps leaves above the tolerance: the
+  // contacts bottom-up, each moving only its upper sphere, then one project_sweep; returns the
   // sweeps run.
   int project_upward(int sweeps, double tolerance);
   void update_sleep();
