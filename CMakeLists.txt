@@ -37,6 +37,7 @@ add_subdirectory(report)
 add_subdirectory(packers/drop)
 add_subdirectory(packers/dem)
 add_subdirectory(packers/rigid)
+add_subdirectory(packers/resolve)
 add_subdirectory(app)
 set(CMAKE_UNITY_BUILD OFF)  # the test suites and benchmarks: one object per file
 

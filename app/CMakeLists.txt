@@ -18,7 +18,7 @@ set_target_properties(packbed_cli PROPERTIES UNITY_BUILD_MODE GROUP)
 # measured alone), which the user waits for before the first run.
 target_compile_options(packbed_cli PRIVATE $<$<CONFIG:Release>:-O1>)
 target_link_libraries(packbed_cli PUBLIC packbed::core packbed::geometry packbed::porosity packbed::report
-  packbed::drop packbed::dem packbed::rigid CLI11::CLI11 nlohmann_json::nlohmann_json
+  packbed::drop packbed::dem packbed::rigid packbed::resolve CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE OpenMP::OpenMP_CXX packbed_warnings)
 
 add_executable(packbed main.cpp)

@@ -12,6 +12,7 @@
 #include "core/scene_file.hpp"
 #include "core/size_distribution.hpp"
 #include "geometry/scene_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 #include "porosity/analysis.hpp"
 
 namespace packbed {

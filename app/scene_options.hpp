@@ -46,7 +46,7 @@ nlohmann::json overrides_json(const CLI::App& app);
 // The raw scene: the preset or the file, then the command-line overrides (not yet resolved).
 Scene scene_from_options(const SceneOptions& options);
 
-// scene_from_options, resolve (geometry/scene_plan.hpp), then check_bed_fits_windows.
+// scene_from_options, resolve (packers/resolve/scene_resolution.hpp), then check_bed_fits_windows.
 Scene load_scene(const SceneOptions& options);
 
 // The bed expected from the scene plan must hold one analysis window above the floor margin, else

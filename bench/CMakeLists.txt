@@ -2,5 +2,5 @@ file(GLOB PACKBED_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 foreach(src ${PACKBED_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE packbed::core packbed::geometry packbed::porosity packbed::drop packbed::dem OpenMP::OpenMP_CXX packbed_warnings)
+  target_link_libraries(${name} PRIVATE packbed::core packbed::geometry packbed::porosity packbed::drop packbed::dem packbed::resolve OpenMP::OpenMP_CXX packbed_warnings)
 endforeach()

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/presets.hpp"
-#include "geometry/scene_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 #include "core/size_distribution.hpp"
 #include "packers/drop/drop_packer.hpp"
 

@@ -17,7 +17,7 @@
 #include "core/rng.hpp"
 #include "core/size_distribution.hpp"
 #include "core/scene.hpp"
-#include "geometry/scene_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 #include "core/scene_resolve.hpp"
 #include "geometry/cell_grid.hpp"
 #include "geometry/region_cells.hpp"

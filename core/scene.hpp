@@ -1,7 +1,8 @@
 #pragma once
 // The scene: plain data describing one packed-bed design, SI units throughout.
 // A Scene handed to a packer or to the porosity layer is always resolved (every default filled in,
-// derived values such as insert radii computed) and valid: see core/scene_resolve.hpp.
+// derived values such as insert radii computed) and valid: see resolve() in
+// packers/resolve/scene_resolution.hpp.
 #include <cstdint>
 #include <optional>
 #include <string>

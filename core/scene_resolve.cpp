@@ -8,37 +8,18 @@
 
 #include "core/input_error.hpp"
 #include "core/size_distribution.hpp"
+#include "core/value_checks.hpp"
 
 namespace packbed {
 namespace {
 
 std::string num(double v) { return number_text(v); }
 
-// Every number of a scene is finite: an infinite height or size would reach the output as "inf".
-void require_finite(const std::string& key, double v, const char* unit) {
-  if (!std::isfinite(v)) throw InputError(key, "must be a finite number (got " + num(v) + unit + ")");
-}
-void require_positive(const std::string& key, double v, const char* unit = " m") {
-  require_finite(key, v, unit);
-  if (!(v > 0)) throw InputError(key, "must be positive (got " + num(v) + unit + ")");
-}
-void require_non_negative(const std::string& key, double v, const char* unit = " m") {
-  require_finite(key, v, unit);
-  if (!(v >= 0)) throw InputError(key, "must not be negative (got " + num(v) + unit + ")");
-}
-
 void validate_material(const std::string& key, const Material& m) {
   require_positive(key + ".youngs_modulus", m.youngs_modulus, " Pa");
   require_positive(key + ".density", m.density, " kg/m^3");
   if (!(m.poisson_ratio > -1 && m.poisson_ratio < 0.5))
     throw InputError(key + ".poisson_ratio", "must lie in (-1, 0.5) (got " + num(m.poisson_ratio) + ")");
-}
-
-void validate_contact(const std::string& key, const ContactLaw& c) {
-  require_finite(key + ".friction", c.friction, "");
-  if (!(c.friction >= 0)) throw InputError(key + ".friction", "must not be negative (got " + num(c.friction) + ")");
-  if (!(c.restitution > 0 && c.restitution <= 1))
-    throw InputError(key + ".restitution", "must lie in (0, 1] (got " + num(c.restitution) + ")");
 }
 
 void resolve_sizes(const Scene& s) {
@@ -179,7 +160,7 @@ void resolve_amount(Scene& s) {
                               " kg and the mean particle mass " + num(particle_mass) + " kg");
     a.count = from_mass;
   }
-  // A fill height without a count becomes a count in resolve() (geometry/scene_plan), which needs the
+  // A fill height without a count becomes a count in resolve_with_plan() (geometry/scene_plan), which needs the
   // free area; so does the default count.
   if (a.fill_height) {
     require_positive("particles.fill_height", *a.fill_height);
@@ -187,69 +168,6 @@ void resolve_amount(Scene& s) {
       throw InputError("particles.fill_height", num(*a.fill_height) + " m exceeds the container height " +
                                                     num(s.container.height) + " m");
   }
-}
-
-}  // namespace
-
-void check_dem_parameters(const Scene& s) {
-  const DemParameters& d = s.dem;
-  validate_contact("contact.particle_particle", s.particle_particle);
-  validate_contact("contact.particle_wall", s.particle_wall);
-  require_non_negative("dem.dt", d.dt, " s");
-  require_positive("dem.rayleigh_fraction", d.rayleigh_fraction, "");
-  require_positive("dem.insertion_rate", d.insertion_rate, " 1/s");
-  require_non_negative("dem.initial_velocity", d.initial_velocity, " m/s");
-  require_positive("dem.settle_kinetic_energy", d.settle_kinetic_energy, " J");
-  require_positive("dem.settle_max_velocity", d.settle_max_velocity, " m/s");
-  require_non_negative("dem.settle_hold_time", d.settle_hold_time, " s");
-  require_positive("dem.max_time", d.max_time, " s");
-  require_non_negative("dem.skin", d.skin);
-  require_non_negative("dem.gravity", d.gravity, " m/s^2");
-  require_non_negative("dem.insertion_z_min", d.insertion_z_min);
-  require_non_negative("dem.insertion_z_max", d.insertion_z_max);
-  if (!(d.stiffness_scale > 0 && d.stiffness_scale <= 1))
-    throw InputError("dem.stiffness_scale", "must be in (0, 1] (got " + num(d.stiffness_scale) + ")");
-  if (!(d.settle_displacement_fraction >= 0 && d.settle_displacement_fraction < 1))
-    throw InputError("dem.settle_displacement_fraction",
-                     "must be in [0, 1) (got " + num(d.settle_displacement_fraction) + "; 0 = off)");
-}
-
-namespace {
-
-void resolve_dem(Scene& s) {
-  DemParameters& d = s.dem;
-  const double d_min = min_diameter(s.sizes);
-  check_dem_parameters(s);
-  if (d.stiffness_scale < 1)
-    s.warnings.push_back({"dem.stiffness_scale = " + num(d.stiffness_scale) + ": dem softens every contact (Young's moduli x " +
-                              num(d.stiffness_scale) + ", time step x " + num(1 / std::sqrt(d.stiffness_scale)) +
-                              "); a shortcut, check it against a run without it",
-                          {"dem"}});
-
-  if (d.settle_displacement_fraction > 0)
-    s.warnings.push_back({"dem.settle_displacement_fraction = " + num(d.settle_displacement_fraction) +
-                              ": dem also stops once no sphere moves " + num(d.settle_displacement_fraction) +
-                              " of the smallest diameter in dem.settle_hold_time; a shortcut, check it against a run "
-                              "without it",
-                          {"dem"}});
-
-  const double t_rayleigh = rayleigh_time(dem_material(s.particle_material, d), d_min / 2);
-  if (d.dt == 0) {
-    d.dt = dem_time_step(d, s.particle_material, d_min / 2);
-    s.assumptions.push_back({"dem.dt = " + num(d.rayleigh_fraction) + " x Rayleigh time of the smallest particle = " +
-                                 num(d.dt) + " s",
-                             {"dem"}});
-  }
-  if (d.max_time / d.dt > kMaxDemSteps)
-    throw InputError("dem.max_time", num(d.max_time) + " s at dem.dt = " + num(d.dt) + " s is more than " +
-                                         num(kMaxDemSteps) + " time steps");
-  if (d.dt > kMaxRayleighFraction * t_rayleigh)
-    s.warnings.push_back({"dem.dt = " + num(d.dt) + " s exceeds " + num(kMaxRayleighFraction) + " x Rayleigh time (" +
-                              num(kMaxRayleighFraction * t_rayleigh) + " s)",
-                          {"dem"}});
-  if (d.skin == 0) d.skin = 0.25 * d_min;
-
-  // The automatic rain slab needs the expected bed height: resolve() in geometry/scene_plan sets it.
 }
 
 }  // namespace
@@ -270,30 +188,6 @@ double outer_face_radius(const Scene& scene) {
   return scene.container.diameter / 2 - t / 2;
 }
 
-void check_insertion_slab(const Scene& s) {
-  const DemParameters& d = s.dem;
-  if (!(d.insertion_z_min < d.insertion_z_max))
-    throw InputError("dem.insertion_z_max", "must exceed dem.insertion_z_min (" + num(d.insertion_z_min) + " m)");
-  if (d.insertion_z_max > s.container.height)
-    throw InputError("dem.insertion_z_max",
-                     num(d.insertion_z_max) + " m is above the container top " + num(s.container.height) + " m");
-}
-
-Material dem_material(const Material& material, const DemParameters& dem) {
-  Material m = material;
-  m.youngs_modulus *= dem.stiffness_scale;
-  return m;
-}
-
-double dem_time_step(const DemParameters& dem, const Material& particle, double r_min) {
-  return dem.dt > 0 ? dem.dt : dem.rayleigh_fraction * rayleigh_time(dem_material(particle, dem), r_min);
-}
-
-double rayleigh_time(const Material& m, double radius) {
-  const double shear_modulus = m.youngs_modulus / (2 * (1 + m.poisson_ratio));
-  return M_PI * radius * std::sqrt(m.density / shear_modulus) / (0.1631 * m.poisson_ratio + 0.8766);
-}
-
 Scene resolve_values(Scene s) {
   s.assumptions.clear();
   s.warnings.clear();
@@ -302,37 +196,11 @@ Scene resolve_values(Scene s) {
   resolve_sizes(s);
   validate_material("materials.particle", s.particle_material);
   validate_material("materials.wall", s.wall_material);
-  validate_contact("contact.particle_particle", s.particle_particle);
-  validate_contact("contact.particle_wall", s.particle_wall);
+  check_contact_law("contact.particle_particle", s.particle_particle);
+  check_contact_law("contact.particle_wall", s.particle_wall);
   resolve_inserts(s);
   resolve_plates(s);
   resolve_amount(s);
-  resolve_dem(s);
-
-  DropParameters& drop = s.drop;
-  require_positive("drop.tolerance", drop.tolerance, "");
-  if (drop.max_events_per_sphere < 1) throw InputError("drop.max_events_per_sphere", "must be at least 1");
-  if (drop.max_redrops < 0) throw InputError("drop.max_redrops", "must not be negative");
-  if (drop.release_height_given)
-    s.warnings.push_back({"drop.release_height has no effect: a drop sphere starts just above whatever it can meet "
-                          "(without inertia the starting height does not change the packing)",
-                          {"drop"}});
-
-  const RigidParameters& rigid = s.rigid;
-  require_non_negative("rigid.dt", rigid.dt, " s");
-  require_positive("rigid.step_fraction", rigid.step_fraction, "");
-  if (rigid.step_fraction > 0.5)
-    throw InputError("rigid.step_fraction", "must be at most 0.5 (a sphere may move half its radius per step)");
-  if (rigid.max_sweeps < 1) throw InputError("rigid.max_sweeps", "must be at least 1");
-  require_non_negative("rigid.sweeps_per_layer", rigid.sweeps_per_layer, "");
-  require_positive("rigid.sweep_tolerance", rigid.sweep_tolerance, "");
-  require_non_negative("rigid.sleep_speed", rigid.sleep_speed, " m/s");
-  require_non_negative("rigid.sleep_time", rigid.sleep_time, " s");
-  require_non_negative("rigid.wake_speed", rigid.wake_speed, " m/s");
-  require_positive("rigid.max_time", rigid.max_time, " s");
-  if (!(rigid.settle_awake_fraction >= 0 && rigid.settle_awake_fraction < 1))
-    throw InputError("rigid.settle_awake_fraction", "must be in [0, 1)");
-
   AnalysisParameters& an = s.analysis;
   require_positive("analysis.window_height", an.window_height);
   // Upper bounds that keep an analysis finite: more windows than this overlap almost entirely, more

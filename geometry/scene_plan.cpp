@@ -64,36 +64,6 @@ void check_bed_fits_container(const Scene& s, const ScenePlan& plan) {
                                           num(s.container.height) + " m");
 }
 
-// The DEM rain slab, when the scene gives none: from 5 largest diameters above the expected bed, 10
-// deep, kept inside the container. A cloud is sized by the packer for its pool.
-void resolve_dem_slab(Scene& s, const ScenePlan& plan) {
-  DemParameters& d = s.dem;
-  const double d_max = max_diameter(s.sizes), H = s.container.height;
-  const bool auto_slab = d.insertion_z_min == 0 && d.insertion_z_max == 0;
-  if (auto_slab && d.pouring == DemParameters::Pouring::cloud) {
-    s.assumptions.push_back({"dem cloud: every particle is inserted at once into a dilute slab from the floor up, "
-                             "sized by the packer for the pool (the run reports the slab)",
-                             {"dem", "rigid"}});
-    return;
-  }
-  if (auto_slab) {
-    const double bed = plan.expected_bed_height;
-    d.insertion_z_min = bed + 5 * d_max;
-    d.insertion_z_max = std::min(d.insertion_z_min + 10 * d_max, H - d_max / 2);
-    if (d.insertion_z_max - d.insertion_z_min < 2 * d_max) {
-      d.insertion_z_max = H - d_max / 2;
-      d.insertion_z_min = std::max(d_max, d.insertion_z_max - 2 * d_max);
-      s.warnings.push_back({"container.height " + num(H) + " m leaves little room above the expected bed (" + num(bed) +
-                                " m) for pouring",
-                            {"dem", "rigid"}});
-    }
-    s.assumptions.push_back({"dem insertion region z in [" + num(d.insertion_z_min) + ", " + num(d.insertion_z_max) +
-                                 "] m, above the expected bed height " + num(bed) + " m",
-                             {"dem", "rigid"}});
-  }
-  check_insertion_slab(s);
-}
-
 }  // namespace
 
 double free_area(const Scene& s) {
@@ -141,8 +111,7 @@ std::vector<std::string> partly_admitting_cells(const Scene& s, const ScenePlan&
   return names;
 }
 
-Scene resolve(Scene raw) {
-  Scene s = resolve_values(std::move(raw));
+ScenePlan resolve_with_plan(Scene& s) {
   ScenePlan plan = plan_scene(s);
   check_cells(s, plan);
   count_from_fill_height(s, plan.free_area);
@@ -152,8 +121,7 @@ Scene resolve(Scene raw) {
   }
   plan.expected_bed_height = expected_bed_height(s, plan.free_area);
   check_bed_fits_container(s, plan);
-  resolve_dem_slab(s, plan);
-  return s;
+  return plan;
 }
 
 }  // namespace packbed

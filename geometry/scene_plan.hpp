@@ -5,14 +5,13 @@
 //
 // It lives at the top of the geometry layer because it needs the cells (region_cells) and the outer
 // face rule (outer_face_radius), which core cannot see; porosity, the packers and app all sit above it.
-// resolve() below is the one entry to a resolved scene: core's resolve_values() (everything that needs
-// no geometry) followed by the steps that need the plan.
+// The one entry to a resolved scene is resolve() (packers/resolve/scene_resolution.hpp), above the
+// packers: core's resolve_values(), each packer's own part, then resolve_with_plan() below.
 #include <cstddef>
 #include <string>
 #include <vector>
 
 #include "core/scene.hpp"
-#include "core/scene_resolve.hpp"
 #include "geometry/region_cells.hpp"
 
 namespace packbed {
@@ -50,10 +49,10 @@ double expected_bed_height(const Scene& scene, double free_area);
 // below the bed), with the largest diameter each admits.
 std::vector<std::string> partly_admitting_cells(const Scene& scene, const ScenePlan& plan);
 
-// Resolution and validation of a raw scene (preset, file, overrides): every default filled in, every
-// derived value computed, every value checked, including what only the geometry tells (the particle
-// count from a fill height, the DEM rain slab above the expected bed, sizes that fit no cell, a bed
-// expected above the container top). Throws InputError(key, reason) with the scene file's dotted key.
-Scene resolve(Scene raw);
+// The steps of resolution that need the cells, on a scene through resolve_values(): every size must
+// fit some cell (cells no size fits, or only some, are warned about), the particle count from a fill
+// height or the default 40,000, and a bed expected above the container top refused. Returns the plan
+// of the scene so resolved. Part of resolve() (packers/resolve/scene_resolution.hpp); call that.
+ScenePlan resolve_with_plan(Scene& scene);
 
 }  // namespace packbed

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/scene.hpp"
-#include "geometry/scene_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 
 namespace packbed::test {
 

@@ -13,7 +13,7 @@
 #include "core/binary_state.hpp"
 #include "core/rng.hpp"
 #include "core/stop_request.hpp"
-#include "core/scene_resolve.hpp"
+#include "packers/dem/dem_plan.hpp"
 #include "core/wall_clock.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/dem/contact_material.hpp"

@@ -10,7 +10,7 @@
 
 #include "core/input_error.hpp"
 #include "core/number_text.hpp"
-#include "core/scene_resolve.hpp"
+#include "packers/dem/dem_plan.hpp"
 #include "core/vec.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/dem/contact_material.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/input_error.hpp"
-#include "core/scene_resolve.hpp"
+#include "packers/pour/rain_slab.hpp"
 #include "geometry/cell_grid.hpp"
 
 namespace packbed::pour {

@@ -19,7 +19,7 @@ struct InsertionSlab {
 };
 
 // The slab of a scene: the one it gives (dem.insertion_z_max > 0; resolve() places the rain slab
-// above the expected bed, geometry/scene_plan.hpp), else, for a cloud, one from dem.insertion_z_min up,
+// above the expected bed, rain_slab.hpp), else, for a cloud, one from dem.insertion_z_min up,
 // tall enough to hold the pool at packing fraction 0.15 over the outer wall's disk (at least 4 r_max).
 // A rain pour without a slab is an InputError on dem.insertion_z_max (the scene was not resolved).
 InsertionSlab insertion_slab(const Scene& scene, const std::vector<double>& radii);

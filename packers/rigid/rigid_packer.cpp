@@ -12,6 +12,7 @@
 #include "core/wall_clock.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/pour/insertion.hpp"
+#include "packers/rigid/rigid_plan.hpp"
 #include "packers/rigid/rigid_world.hpp"
 
 namespace packbed {
@@ -72,6 +73,7 @@ void check_inputs(const Scene& scene, const std::vector<double>& radii, int thre
   if (scene.dem.pouring == DemParameters::Pouring::rain && !(scene.dem.insertion_rate > 0))
     throw InputError("dem.insertion_rate", "must be > 0 for rain pouring");
   if (!(scene.dem.gravity > 0)) throw InputError("dem.gravity", "the rigid pour needs gravity > 0");
+  check_rigid_parameters(scene);
 }
 
 void collect(rigid::World& world, RigidResult& result) {

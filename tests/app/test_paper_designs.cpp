@@ -8,7 +8,7 @@
 
 #include "app/pack_run.hpp"
 #include "app/scene_options.hpp"
-#include "geometry/scene_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 #include "geometry/wall_set.hpp"
 
 using namespace packbed;

@@ -7,7 +7,7 @@
 #include "core/presets.hpp"
 #include "core/scene_echo.hpp"
 #include "core/scene_file.hpp"
-#include "geometry/scene_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 
 using namespace packbed;
 

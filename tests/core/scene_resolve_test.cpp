@@ -7,7 +7,9 @@
 #include "core/presets.hpp"
 #include "core/scene_echo.hpp"
 #include "core/scene_file.hpp"
-#include "geometry/scene_plan.hpp"
+#include "core/scene_resolve.hpp"
+#include "packers/dem/dem_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 #include "core/size_distribution.hpp"
 
 using namespace packbed;

@@ -3,7 +3,7 @@
 #include <map>
 
 #include "core/presets.hpp"
-#include "geometry/scene_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 #include "core/size_distribution.hpp"
 
 using namespace packbed;

@@ -1,1 +1,1 @@
-packbed_add_test_suite(tests_dem packbed::dem packbed::drop OpenMP::OpenMP_CXX)
+packbed_add_test_suite(tests_dem packbed::dem packbed::drop packbed::resolve OpenMP::OpenMP_CXX)

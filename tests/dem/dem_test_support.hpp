@@ -4,8 +4,8 @@
 #include <functional>
 
 #include "core/scene.hpp"
-#include "core/scene_resolve.hpp"  // rayleigh_time
-#include "geometry/scene_plan.hpp"  // resolve
+#include "packers/dem/dem_plan.hpp"  // rayleigh_time
+#include "packers/resolve/scene_resolution.hpp"  // resolve
 #include "geometry/wall_set.hpp"
 #include "packers/dem/contact_material.hpp"
 #include "packers/dem/stepper.hpp"

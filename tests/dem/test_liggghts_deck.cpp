@@ -1,7 +1,7 @@
 // The LIGGGHTS bridge: deck contents, STL meshes, insertion cells; running it needs LIGGGHTS ([slow]).
 #include <catch2/catch.hpp>
 
-#include "geometry/scene_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/input_error.hpp"
-#include "geometry/scene_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 #include "geometry/wall.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/dem/dem_packer.hpp"

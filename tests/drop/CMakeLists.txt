@@ -1,1 +1,1 @@
-packbed_add_test_suite(tests_drop packbed::drop)
+packbed_add_test_suite(tests_drop packbed::drop packbed::resolve)

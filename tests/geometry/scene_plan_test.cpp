@@ -6,6 +6,7 @@
 #include "core/input_error.hpp"
 #include "core/presets.hpp"
 #include "geometry/scene_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 #include "geometry_fixtures.hpp"
 
 using namespace packbed;

@@ -1,1 +1,1 @@
-packbed_add_test_suite(tests_report packbed::report)
+packbed_add_test_suite(tests_report packbed::report packbed::resolve)

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/input_error.hpp"
-#include "geometry/scene_plan.hpp"
+#include "packers/resolve/scene_resolution.hpp"
 #include "core/size_distribution.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/rigid/rigid_packer.hpp"
@@ -206,4 +206,22 @@ TEST_CASE("rigid: a rain slab edited upside down after resolve is refused with i
     key = e.key();
   }
   CHECK(key == "dem.insertion_z_max");
+}
+
+TEST_CASE("rigid: a rigid key edited out of range after resolve is refused with its key", "[unit]") {
+  // The packer runs rigid's own checks (rigid_plan) on the scene it is given, as resolve does.
+  const Scene resolved = small_scene(0.04, 1, 0, 0.0, poly(), 50);
+  auto refused_key = [&](auto edit) {
+    Scene s = resolved;
+    edit(s.rigid);
+    try {
+      pour(s);
+    } catch (const InputError& e) {
+      return e.key();
+    }
+    return std::string("none");
+  };
+  CHECK(refused_key([](RigidParameters& r) { r.max_sweeps = 0; }) == "rigid.max_sweeps");
+  CHECK(refused_key([](RigidParameters& r) { r.step_fraction = 0.6; }) == "rigid.step_fraction");
+  CHECK(refused_key([](RigidParameters& r) { r.settle_awake_fraction = 1.0; }) == "rigid.settle_awake_fraction");
 }
