@@ -133,12 +133,15 @@ void run_calibrate(const CalibrateOptions& o) {
 void add_calibrate_command(CLI::App& app) {
   auto o = std::make_shared<CalibrateOptions>();
   CLI::App* cal = app.add_subcommand(
-      "calibrate", "find the particle-particle friction at which a pour (dem or rigid) gives a target bulk porosity");
+      "calibrate", "find the particle-particle friction at which a pour (" + joined(friction_methods(), " or ") +
+                      ") gives a target bulk porosity");
   add_scene_options(*cal, o->scene);
   cal->add_option("--target-porosity", o->target, "bulk porosity to reach")->required();
   cal->add_option("--param", o->param, "parameter to vary: friction (particle-particle)")->required();
   cal->add_option("--tolerance", o->tolerance, "accept |porosity - target| <= this (default 0.002)");
-  cal->add_option("--method", o->method, "the packer whose pours are calibrated: dem (default, as the paper) or rigid")
+  cal->add_option("--method", o->method,
+                  "the packer whose pours are calibrated: " + joined(friction_methods(), " or ") + " (default " + o->method +
+                      ", as the paper)")
       ->check(CLI::IsMember(packing_method_names()));
   cal->add_option("--max-runs", o->max_runs, "pours at most, bracket ends included (default 8)");
   cal->add_option("--bracket", o->bracket, "friction range lo,hi searched (default 0.05,0.6)");

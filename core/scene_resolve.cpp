@@ -63,7 +63,8 @@ void resolve_inserts(Scene& s) {
       throw InputError("inserts.thickness", num(t) + " m leaves no gap between tubes (gap D/(2n+1) = " +
                                                 num(D / (2 * in.count + 1)) + " m)");
     // Cells between volume-less or thick tubes are annuli of width `gap` (and a disk of that diameter):
-    // a sphere wider than that fits nowhere. (Exact; finer cases are app/'s cell check.)
+    // a sphere wider than that fits nowhere. (Exact; finer cases are the cell check of
+    // resolve_with_plan in geometry/scene_plan.)
     const double d_min = min_diameter(s.sizes);
     if (d_min > gap)
       throw InputError("particles.sizes", "a particle of diameter " + num(d_min) + " m fits into no cell: the gap between " +

@@ -168,13 +168,6 @@ bool contains(const RegionCell& cell, double x, double y) {
   return true;
 }
 
-double wall_area(const Scene& scene) {
-  const double face = outer_face_radius(scene);
-  double free = 0;
-  for (const RegionCell& c : region_cells(scene)) free += c.area;
-  return M_PI * face * face - free;
-}
-
 std::vector<std::string> inaccessible_cells(const std::vector<RegionCell>& cells, double radius) {
   std::vector<std::string> names;
   for (const RegionCell& c : cells)

@@ -32,10 +32,6 @@ std::vector<RegionCell> region_cells(const Scene& scene);
 // Whether the horizontal point (x, y) lies in the free part of a cell (not in wall material).
 bool contains(const RegionCell& cell, double x, double y);
 
-// Cross-section area of the wall material (tubes and plates) inside the outer wall's face: the disk
-// of radius outer_face_radius(scene) minus the free area of all cells.
-double wall_area(const Scene& scene);
-
 // Names of the cells whose max_radius is below `radius`: no sphere of that radius fits into them.
 std::vector<std::string> inaccessible_cells(const std::vector<RegionCell>& cells, double radius);
 

@@ -3,8 +3,8 @@
 // free area of each cell, which cells admit which particle sizes, the expected bed height), computed
 // here once and read by resolution, `check`, the command line, the report and the tests.
 //
-// It lives at the top of the geometry layer because it needs the cells (region_cells) and the outer
-// face rule (outer_face_radius), which core cannot see; porosity, the packers and app all sit above it.
+// It lives at the top of the geometry layer because it needs the cells (region_cells), which core
+// cannot see; porosity, the packers and app all sit above it.
 // The one entry to a resolved scene is resolve() (packers/resolve/scene_resolution.hpp), above the
 // packers: core's resolve_values(), each packer's own part, then resolve_with_plan() below.
 #include <cstddef>

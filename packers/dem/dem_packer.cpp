@@ -37,7 +37,7 @@ void check_inputs(const Scene& scene, const std::vector<double>& radii, int thre
   if (threads < 1) throw InputError("threads", "must be at least 1");
   check_dem_parameters(scene);
   // What resolve() fills in (the skin; the rain slab is pour::insertion_slab's check).
-  if (!(scene.dem.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
+  check_resolved_skin(scene);
 }
 
 // dt from the scene (explicit, or a fraction of the Rayleigh time of the smallest sphere). A step

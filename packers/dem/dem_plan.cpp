@@ -46,6 +46,10 @@ void check_dem_parameters(const Scene& s) {
                      "must be in [0, 1) (got " + number_text(d.settle_displacement_fraction) + "; 0 = off)");
 }
 
+void check_resolved_skin(const Scene& s) {
+  if (!(s.dem.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
+}
+
 void resolve_dem(Scene& s) {
   DemParameters& d = s.dem;
   const double d_min = min_diameter(s.sizes);

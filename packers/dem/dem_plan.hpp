@@ -30,6 +30,10 @@ double dem_time_step(const DemParameters& dem, const Material& particle, double 
 // (a library caller may have edited a resolved scene), one rule for both.
 void check_dem_parameters(const Scene& scene);
 
+// The skin a run needs: positive, as resolve_dem sets it (InputError on dem.skin for a scene that was
+// not resolved). The packer and the LIGGGHTS deck both check it.
+void check_resolved_skin(const Scene& scene);
+
 // dem's part of resolution: the checks above, dem.dt from the Rayleigh time when not given, the skin
 // (0.25 x the smallest diameter when not given), and dem's notes (the time step assumed, a step above
 // kMaxRayleighFraction of the Rayleigh time, the shortcuts in use). The rain slab, which needs the

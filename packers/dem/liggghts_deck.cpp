@@ -306,7 +306,7 @@ void write_liggghts_deck(const Scene& scene, const std::vector<double>& radii, c
   const Material particle = dem_material(scene.particle_material, prm), wall = dem_material(scene.wall_material, prm);
   const double t_rayleigh = rayleigh_time(particle, r_min);
   const double dt = dem_time_step(prm, scene.particle_material, r_min);
-  if (!(prm.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
+  check_resolved_skin(scene);
   const double skin = prm.skin;
   const pour::InsertionSlab slab = pour::insertion_slab(scene, radii);
   const double box_top = std::max(walls.height, slab.z_max) + 4 * r_max;

@@ -78,7 +78,6 @@ class Stepper {
   // The most threads a force evaluation has run on since construction, as OpenMP formed the team.
   int largest_team() const { return largest_team_; }
   const WallSet& walls() const { return walls_; }
-  void set_gravity(const Vec3& g) { settings_.gravity = g; }
 
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }

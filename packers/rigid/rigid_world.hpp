@@ -98,7 +98,6 @@ class World {
   const Vec3& velocity(int i) const { return v_[i]; }
   const Vec3& angular_velocity(int i) const { return w_[i]; }
   double radius(int i) const { return r_[i]; }
-  void set_velocity(int i, const Vec3& v) { v_[i] = v; }
   void set_angular_velocity(int i, const Vec3& w) { w_[i] = w; }
   double time() const { return time_; }
   const WorldSettings& settings() const { return settings_; }

@@ -75,7 +75,6 @@ TEST_CASE("region cells: areas sum to the container minus the walls", "[unit]") 
     const double face = outer_face_radius(c.scene);
     const double expected = M_PI * face * face - wall_area_by_hand(c.scene);
     CHECK(std::abs(total_area(cells) - expected) < 1e-12 * face * face);
-    CHECK(std::abs(wall_area(c.scene) - wall_area_by_hand(c.scene)) < 1e-12 * face * face);
     for (const RegionCell& cell : cells) CHECK(cell.area > 0);
   }
 }
