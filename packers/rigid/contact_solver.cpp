@@ -40,6 +40,9 @@ bool ContactSolver::sweep(std::size_t begin, std::size_t end, double tolerance2)
     const Vec3 u = a.v - c.lever_a * a.w.cross(c.n) - b.v - c.lever_b * b.w.cross(c.n);
     const double un = u.dot(c.n);
     const double lambda_n = std::max(0.0, c.lambda_n + c.mass_n * (c.target - un));
+    // An open row that stays open (about half the rows of a pour: speculative contacts that never
+    // close) has no friction to carry either: nothing to apply.
+    if (lambda_n == 0 && c.lambda_n == 0 && c.lambda_t.isZero(0)) continue;
     Vec3 lambda_t = c.lambda_t - c.mass_t * (u - un * c.n);
     const double limit = c.mu * lambda_n, norm2 = lambda_t.squaredNorm();
     if (norm2 > limit * limit) lambda_t *= limit / std::sqrt(norm2);

@@ -268,8 +268,10 @@ void World::wake_touched() {
   rebuild_moving();
 }
 
-// f(i, out) for every awake sphere i, in blocks of consecutive awake spheres per thread; the blocks'
-// outputs are joined in order, so the result does not depend on the thread count.
+// f(i, out) for every awake sphere i, in blocks of consecutive awake spheres; the blocks' outputs
+// are joined in order, so the result does not depend on the thread count. The cost per sphere
+// varies (the rain scans the grid, a listed sphere walks its list), so there are several blocks per
+// thread, handed out as threads come free.
 template <class T, class F>
 void World::for_awake_in_parallel(F&& f, std::vector<T>& out) const {
   const int n = static_cast<int>(awake_ids_.size());
@@ -278,14 +280,14 @@ void World::for_awake_in_parallel(F&& f, std::vector<T>& out) const {
     for (std::int32_t i : awake_ids_) f(i, out);
     return;
   }
-  std::vector<std::vector<T>> parts(threads);
-#pragma omp parallel num_threads(threads)
-  {
-    // Filled apart from the other threads' vectors (their headers share cache lines).
-    const int t = omp_get_thread_num();
+  const int blocks = 8 * threads;
+  // Each block fills its own vector (apart from the others: their headers share cache lines).
+  std::vector<std::vector<T>> parts(blocks);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int k = 0; k < blocks; ++k) {
     std::vector<T> part;
-    for (int k = n * t / threads; k < n * (t + 1) / threads; ++k) f(awake_ids_[k], part);
-    parts[t] = std::move(part);
+    for (int j = n * k / blocks; j < n * (k + 1) / blocks; ++j) f(awake_ids_[j], part);
+    parts[k] = std::move(part);
   }
   for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
 }
@@ -486,6 +488,9 @@ void World::store_solver() {
 // Out to a gap of half the tolerance: a push to exactly touching is undone by round-off.
 double World::pair_push(const Contact& c, double tolerance_rel, Vec3& n) const {
   const Vec3 d = x_[c.a] - x_[c.b];
+  // Most pairs are apart: skip the square root when the centres are clearly farther than touching.
+  const double touching = r_[c.a] + r_[c.b];
+  if (d.squaredNorm() > touching * touching * (1 + 1e-9)) return 0.0;
   const double dist = d.norm();
   const double overlap = r_[c.a] + r_[c.b] - dist;
   const double clearance = tolerance_rel * std::min(r_[c.a], r_[c.b]);
