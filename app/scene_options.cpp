@@ -136,31 +136,42 @@ Scene scene_from_options(const SceneOptions& o) {
   return s;
 }
 
-void check_bed_fits_windows(const Scene& s) {
+void check_bed_fits_windows(Scene& s) {
   const ScenePlan plan = plan_scene(s);
   const double floor_margin = floor_margin_diameters * mean_diameter(s.sizes);
-  const double top = plan.expected_bed_height - max_diameter(s.sizes) / 2;
-  const double span = top - floor_margin;
-  if (span >= s.analysis.window_height) return;
+  const double top_off = max_diameter(s.sizes) / 2;  // the span ends a largest radius below the top
   auto mm = [](double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.4g mm", v * 1e3);
     return std::string(buf);
   };
-  char fraction[16];
-  std::snprintf(fraction, sizeof fraction, "%g", kExpectedPackingFraction);
-  const bool at_fill_height = s.amount.fill_height && *s.amount.fill_height == plan.expected_bed_height;
-  const std::string bed = at_fill_height ? "the fill height " + mm(plan.expected_bed_height)
-                                               : std::to_string(*s.amount.count) + " particles make a bed about " +
-                                                     mm(plan.expected_bed_height) + " high (at packing fraction " +
-                                                     fraction + ")";
-  const std::string extent =
-      span > 0 ? ": the span analysed (3 mean diameters above the floor to the top minus the largest radius) is z = " +
-                     mm(floor_margin) + " .. " + mm(top) + ", " + mm(span) + " high"
-               : ", which leaves nothing above the floor margin z = " + mm(floor_margin) +
-                     " (3 mean diameters) once the largest radius is taken off the top";
-  throw InputError("analysis.window_height", bed + extent + ", less than one " + mm(s.analysis.window_height) +
-                                                 " window; use more particles or a smaller analysis.window_height");
+  auto bed_text = [&](double height, double fraction) {
+    char f[16];
+    std::snprintf(f, sizeof f, "%g", fraction);
+    const bool at_fill_height = s.amount.fill_height && *s.amount.fill_height == height;
+    return at_fill_height ? "the fill height " + mm(height)
+                          : std::to_string(*s.amount.count) + " particles make a bed about " + mm(height) +
+                                " high (at packing fraction " + f + ")";
+  };
+  const double top = plan.expected_bed_height - top_off, span = top - floor_margin;
+  if (span < s.analysis.window_height) {
+    const std::string extent =
+        span > 0 ? ": the span analysed (3 mean diameters above the floor to the top minus the largest radius) is z = " +
+                       mm(floor_margin) + " .. " + mm(top) + ", " + mm(span) + " high"
+                 : ", which leaves nothing above the floor margin z = " + mm(floor_margin) +
+                       " (3 mean diameters) once the largest radius is taken off the top";
+    throw InputError("analysis.window_height", bed_text(plan.expected_bed_height, kExpectedPackingFraction) + extent +
+                                                   ", less than one " + mm(s.analysis.window_height) +
+                                                   " window; use more particles or a smaller analysis.window_height");
+  }
+  const double dense = expected_bed_height(s, plan.free_area, kDensestPackingFraction);
+  const double dense_span = dense - top_off - floor_margin;
+  if (dense_span < s.analysis.window_height)
+    s.warnings.push_back(std::string("analysis.window_height: ") + bed_text(dense, kDensestPackingFraction) +
+                         ", which spans " + mm(std::max(dense_span, 0.0)) + " above the floor margin, less than one " +
+                         mm(s.analysis.window_height) +
+                         " window; a dense pour may be too short to analyse (its packing is kept: packbed analyse "
+                         "it with a scene of smaller analysis.window_height)");
 }
 
 Scene load_scene(const SceneOptions& options) {

@@ -50,8 +50,9 @@ Scene scene_from_options(const SceneOptions& options);
 Scene load_scene(const SceneOptions& options);
 
 // The bed expected from the scene plan must hold one analysis window above the floor margin, else
-// InputError on analysis.window_height before anything is packed. Lives in app/ because the bed span
-// is the porosity layer's rule.
-void check_bed_fits_windows(const Scene& resolved);
+// InputError on analysis.window_height before anything is packed. A bed that holds one only when
+// looser than kDensestPackingFraction gets a warning, before the pour, that its analysis may fail.
+// Lives in app/ because the bed span is the porosity layer's rule.
+void check_bed_fits_windows(Scene& resolved);
 
 }  // namespace packbed

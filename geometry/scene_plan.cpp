@@ -82,9 +82,9 @@ double free_area(const Scene& s) {
   return std::max(area, 0.0);
 }
 
-double expected_bed_height(const Scene& s, double area) {
+double expected_bed_height(const Scene& s, double area, double packing_fraction) {
   const double from_count = s.amount.count ? static_cast<double>(*s.amount.count) * mean_particle_volume(s.sizes) /
-                                                 (area * kExpectedPackingFraction)
+                                                 (area * packing_fraction)
                                            : INFINITY;
   return s.amount.fill_height ? std::min(*s.amount.fill_height, from_count) : from_count;
 }

@@ -21,6 +21,10 @@ namespace packbed {
 // DEM rain slab above the bed, and a bed expected too short for the analysis windows at this fraction
 // is certainly too short.
 inline constexpr double kExpectedPackingFraction = 0.55;
+// The densest a poured bed gets (random close packing): a bed too short for the analysis windows even
+// at the loose fraction above is refused, one too short at this fraction is likely to be (a warning
+// before the pour, not an error after it).
+inline constexpr double kDensestPackingFraction = 0.64;
 
 struct CellPlan {
   RegionCell cell;                    // geometry, free area (cell.area) and the largest sphere radius
@@ -42,8 +46,9 @@ ScenePlan plan_scene(const Scene& scene);
 // plate material (exact, from the cells).
 double free_area(const Scene& scene);
 
-// Expected bed height of `count` particles of the scene's size distribution over `free_area`.
-double expected_bed_height(const Scene& scene, double free_area);
+// Expected bed height of the scene's particles over `free_area` at `packing_fraction`, or the fill
+// height when that is lower.
+double expected_bed_height(const Scene& scene, double free_area, double packing_fraction = kExpectedPackingFraction);
 
 // Names of the cells that admit some but not all of the particle sizes (they fill slowly and may stay
 // below the bed), with the largest diameter each admits.

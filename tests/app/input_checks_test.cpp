@@ -191,6 +191,10 @@ TEST_CASE("A bed shorter than predicted is written with a report of what failed"
   INFO(r.err);
   CHECK(r.code == 3);
   CHECK(r.err.find("analysis failed after packing") != std::string::npos);
+  // Said before the pour too: at packing fraction 0.64 the bed is 18.7 mm, 8.2 mm above the margin.
+  const std::size_t warned = r.err.find("a dense pour may be too short to analyse");
+  CHECK(warned != std::string::npos);
+  CHECK(warned < r.err.find("analysis failed after packing"));
   for (const char* f : {"particles.csv", "particles.dump", "particles.vtk", "report.json"}) CHECK(fs::exists(out / f));
   const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
   CHECK(report["analysis_failed"].get<std::string>().find("analysis.window_height") != std::string::npos);
@@ -207,4 +211,17 @@ TEST_CASE("A dem pour that does not finish is an error and its packing is writte
   CHECK(r.err.find("pour incomplete") != std::string::npos);
   CHECK(fs::exists(out / "particles.csv"));
   CHECK(nlohmann::json::parse(slurp(out / "report.json")).contains("pour_incomplete"));
+}
+
+TEST_CASE("A bed tall enough even when dense gets no warning that it may be too short", "[unit]") {
+  // b_screen's 20,000 spheres: about 34 mm at packing fraction 0.64, 23 mm above the floor margin
+  // for 10 mm windows. Half of them (10,000) make 18.6 mm, 8.0 mm above it: warned.
+  const std::string b_screen = std::string(PACKBED_SOURCE_DIR) + "/data/scenes/b_screen.toml";
+  const auto full = run_packbed("check --scene '" + b_screen + "'");
+  CHECK(full.code == 0);
+  CHECK(full.err.find("may be too short") == std::string::npos);
+  const auto half = run_packbed("check --scene '" + b_screen + "' --particles 10000");
+  CHECK(half.code == 0);
+  CHECK(half.err.find("analysis.window_height: 10000 particles make a bed about 18.55 mm high (at packing "
+                      "fraction 0.64)") != std::string::npos);
 }
