@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "core/input_error.hpp"
-#include "packers/pour/rain_slab.hpp"
 #include "geometry/cell_grid.hpp"
+#include "packers/pour/rain_slab.hpp"
 
 namespace packbed::pour {
 

@@ -1,5 +1,7 @@
 #include "packers/resolve/scene_resolution.hpp"
 
+#include <utility>
+
 #include "core/scene_resolve.hpp"
 #include "geometry/scene_plan.hpp"
 #include "packers/dem/dem_plan.hpp"
