@@ -8,6 +8,7 @@
 #include "core/value_checks.hpp"
 
 namespace packbed {
+
 Material dem_material(const Material& material, const DemParameters& dem) {
   Material m = material;
   m.youngs_modulus *= dem.stiffness_scale;

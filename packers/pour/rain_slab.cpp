@@ -7,6 +7,7 @@
 #include "core/size_distribution.hpp"
 
 namespace packbed {
+
 void place_rain_slab(Scene& s, const ScenePlan& plan) {
   DemParameters& d = s.dem;
   const double d_max = max_diameter(s.sizes), H = s.container.height;

@@ -5,8 +5,6 @@
 #include <cmath>
 #include <numeric>
 
-#include <omp.h>
-
 #include "geometry/wall.hpp"
 
 namespace packbed::rigid {

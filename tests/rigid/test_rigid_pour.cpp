@@ -60,6 +60,16 @@ Check check(const Scene& scene, const Packing& p) {
 
 RigidResult pour(const Scene& s) { return rigid_pack(s, draw_radii(s), 1); }
 
+// The key of the InputError a pour of `s` is refused with ("none" if it is not refused).
+std::string refused_key(const Scene& s) {
+  try {
+    pour(s);
+  } catch (const InputError& e) {
+    return e.key();
+  }
+  return "none";
+}
+
 void require_valid(const Scene& s, const RigidResult& res) {
   const Check c = check(s, res.packing);
   INFO(s.inserts.count << " tubes, " << s.plates.count << " plates, t = " << s.inserts.thickness);
@@ -199,29 +209,19 @@ TEST_CASE("rigid: a pour cut short by rigid.max_time is reported unsettled, with
 TEST_CASE("rigid: a rain slab edited upside down after resolve is refused with its key", "[unit]") {
   Scene s = small_scene(0.04, 1, 0, 0.0, poly(), 50);
   std::swap(s.dem.insertion_z_min, s.dem.insertion_z_max);
-  std::string key = "none";
-  try {
-    pour(s);
-  } catch (const InputError& e) {
-    key = e.key();
-  }
-  CHECK(key == "dem.insertion_z_max");
+  CHECK(refused_key(s) == "dem.insertion_z_max");
 }
 
 TEST_CASE("rigid: a rigid key edited out of range after resolve is refused with its key", "[unit]") {
   // The packer runs rigid's own checks (rigid_plan) on the scene it is given, as resolve does.
   const Scene resolved = small_scene(0.04, 1, 0, 0.0, poly(), 50);
-  auto refused_key = [&](auto edit) {
+  auto edited = [&](auto edit) {
     Scene s = resolved;
     edit(s.rigid);
-    try {
-      pour(s);
-    } catch (const InputError& e) {
-      return e.key();
-    }
-    return std::string("none");
+    return s;
   };
-  CHECK(refused_key([](RigidParameters& r) { r.max_sweeps = 0; }) == "rigid.max_sweeps");
-  CHECK(refused_key([](RigidParameters& r) { r.step_fraction = 0.6; }) == "rigid.step_fraction");
-  CHECK(refused_key([](RigidParameters& r) { r.settle_awake_fraction = 1.0; }) == "rigid.settle_awake_fraction");
+  CHECK(refused_key(edited([](RigidParameters& r) { r.max_sweeps = 0; })) == "rigid.max_sweeps");
+  CHECK(refused_key(edited([](RigidParameters& r) { r.step_fraction = 0.6; })) == "rigid.step_fraction");
+  CHECK(refused_key(edited([](RigidParameters& r) { r.settle_awake_fraction = 1.0; })) ==
+        "rigid.settle_awake_fraction");
 }
