@@ -49,6 +49,10 @@ nlohmann::json dem_json(const DemStats& s) {
           {"checkpoint_s", s.checkpoint_s},
           {"resumes", s.resumes},
           {"pack_s_all_segments", s.pack_s},
+          {"mean_awake_fraction", s.mean_awake_fraction},
+          {"sleeps", s.sleeps},
+          {"wakes", s.wakes},
+          {"asleep_at_end", s.asleep_at_end},
           {"shortcuts", s.shortcuts},
           {"warnings", s.warnings}};
 }

@@ -89,6 +89,13 @@ struct DemParameters {
   // the smallest diameter in dem.settle_hold_time (its structure, hence its porosity, is fixed while
   // the last vibrations die away); 0 = only the kinetic-energy rule.
   double settle_displacement_fraction = 0.0;
+  // A shortcut: spheres that stay slower than sleep_speed for sleep_time are frozen until a touching
+  // sphere moves faster than wake_speed or one of their contacts opens (packers/dem/stepper.hpp).
+  // 0 = resolved: 0.1 x settle_max_velocity, settle_hold_time, settle_max_velocity.
+  bool sleeping = false;
+  double sleep_speed = 0.0;  // [m/s]
+  double sleep_time = 0.0;   // [s]
+  double wake_speed = 0.0;   // [m/s]
 };
 
 struct DropParameters {

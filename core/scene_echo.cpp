@@ -108,7 +108,10 @@ std::string to_toml(const Scene& s) {
     << "\nskin = " << format_double(d.skin) << "  # 0 = 0.25 x smallest diameter" << "\ngravity = " << format_double(d.gravity)
     << "\nstiffness_scale = " << format_double(d.stiffness_scale) << "  # 1 = the materials' own stiffness"
     << "\nsettle_displacement_fraction = " << format_double(d.settle_displacement_fraction)
-    << "  # 0 = settled by kinetic energy alone\n";
+    << "  # 0 = settled by kinetic energy alone"
+    << "\nsleeping = " << (d.sleeping ? "true" : "false") << "  # a shortcut: slow spheres frozen until touched"
+    << "\nsleep_speed = " << format_double(d.sleep_speed) << "\nsleep_time = " << format_double(d.sleep_time)
+    << "\nwake_speed = " << format_double(d.wake_speed) << "  # 0 = from the settle_* values\n";
 
   o << "\n[drop]\ntolerance = " << format_double(s.drop.tolerance)
     << "\nmax_events_per_sphere = " << s.drop.max_events_per_sphere << "\nmax_redrops = " << s.drop.max_redrops
@@ -185,6 +188,9 @@ nlohmann::json to_json(const Scene& s) {
   if (s.dem.stiffness_scale != 1.0) echo["dem"]["stiffness_scale"] = s.dem.stiffness_scale;
   if (s.dem.settle_displacement_fraction != 0.0)
     echo["dem"]["settle_displacement_fraction"] = s.dem.settle_displacement_fraction;
+  if (s.dem.sleeping)
+    echo["dem"].update({{"sleeping", true}, {"sleep_speed", s.dem.sleep_speed}, {"sleep_time", s.dem.sleep_time},
+                        {"wake_speed", s.dem.wake_speed}});
   return echo;
 }
 

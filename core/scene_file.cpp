@@ -188,7 +188,8 @@ void read_particles(const Section& s, Scene& scene) {
 void read_dem(const Section& s, DemParameters& d) {
   s.only({"dt", "rayleigh_fraction", "pouring", "insertion_rate", "insertion_z_min", "insertion_z_max",
           "initial_velocity", "settle_kinetic_energy", "settle_max_velocity", "settle_hold_time", "max_time",
-          "skin", "gravity", "stiffness_scale", "settle_displacement_fraction"});
+          "skin", "gravity", "stiffness_scale", "settle_displacement_fraction", "sleeping", "sleep_speed",
+          "sleep_time", "wake_speed"});
   s.number("dt", d.dt);
   s.number("rayleigh_fraction", d.rayleigh_fraction);
   if (auto p = s.choice("pouring", {"rain", "cloud"}))
@@ -205,6 +206,10 @@ void read_dem(const Section& s, DemParameters& d) {
   s.number("gravity", d.gravity);
   s.number("stiffness_scale", d.stiffness_scale);
   s.number("settle_displacement_fraction", d.settle_displacement_fraction);
+  s.boolean("sleeping", d.sleeping);
+  s.number("sleep_speed", d.sleep_speed);
+  s.number("sleep_time", d.sleep_time);
+  s.number("wake_speed", d.wake_speed);
 }
 
 void read_drop(const Section& s, DropParameters& d) {

@@ -59,6 +59,11 @@ dem::StepperSettings stepper_settings(const Scene& scene, double dt, double top_
   // Nothing should move faster than a fall from the highest sphere (plus the release speed).
   const double fall_speed = std::sqrt(prm.initial_velocity * prm.initial_velocity + 2 * prm.gravity * std::max(0.0, top_z));
   settings.speed_limit = std::max(1.0, 4 * fall_speed);
+  if (prm.sleeping) {
+    settings.sleep_speed = prm.sleep_speed;
+    settings.sleep_steps = std::max<std::int64_t>(1, std::llround(prm.sleep_time / dt));
+    settings.wake_speed = prm.wake_speed;
+  }
   return settings;
 }
 
@@ -79,7 +84,7 @@ struct PourState {
   int resumes = 0;
 };
 
-constexpr const char* kCheckpointTag = "packbed dem checkpoint v3";
+constexpr const char* kCheckpointTag = "packbed dem checkpoint v4";
 
 // Identifies the pool and the physics a checkpoint belongs to: FNV-1a over the radii, seed and time step.
 std::uint64_t pool_fingerprint(const Scene& scene, const std::vector<double>& radii, double dt) {
@@ -271,6 +276,11 @@ void finish(Stepper<HertzHistory>& stepper, std::chrono::steady_clock::time_poin
   st.final_max_overlap_rel = stepper.current_max_overlap_rel();
   st.final_kinetic_energy = stepper.kinetic_energy();
   st.threads_used = stepper.largest_team();
+  st.mean_awake_fraction =
+      stepper.particle_steps() > 0 ? double(stepper.awake_particle_steps()) / double(stepper.particle_steps()) : 1.0;
+  st.sleeps = stepper.sleeps();
+  st.wakes = stepper.wakes();
+  st.asleep_at_end = stepper.sleeping();
   st.pack_s = earlier_wall_s + seconds_since(wall_clock_start);
   st.per_particle_step_s = stepper.particle_steps() > 0 ? st.pack_s / stepper.particle_steps() : 0.0;
 }
@@ -324,6 +334,9 @@ DemResult dem_pack(const Scene& scene, const std::vector<double>& radii, int thr
   if (prm.stiffness_scale != 1.0) st.shortcuts.push_back("stiffness_scale = " + fmt(prm.stiffness_scale));
   if (prm.settle_displacement_fraction > 0)
     st.shortcuts.push_back("settle_displacement_fraction = " + fmt(prm.settle_displacement_fraction));
+  if (prm.sleeping)
+    st.shortcuts.push_back("sleeping (sleep_speed = " + fmt(prm.sleep_speed) + " m/s, sleep_time = " + fmt(prm.sleep_time) +
+                           " s, wake_speed = " + fmt(prm.wake_speed) + " m/s)");
 
   // Insertion slab.
   const bool rain = prm.pouring == DemParameters::Pouring::rain;

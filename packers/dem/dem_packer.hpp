@@ -31,6 +31,11 @@ struct DemStats {
   int checkpoints_written = 0;  // this segment's (DemCheckpoints)
   double checkpoint_s = 0;      // wall-clock time spent writing them
   int resumes = 0;              // times the run was resumed from a checkpoint
+  // Sleeping (dem.sleeping): awake sphere-steps over all sphere-steps (1 without sleeping), the times
+  // a sphere fell asleep or was woken, and the spheres asleep at the end.
+  double mean_awake_fraction = 1;
+  std::int64_t sleeps = 0, wakes = 0;
+  int asleep_at_end = 0;
   // The shortcuts this run took (e.g. "stiffness_scale = 0.1"), each to be checked against a plain run.
   std::vector<std::string> shortcuts;
 };

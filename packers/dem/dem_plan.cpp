@@ -1,6 +1,7 @@
 #include "packers/dem/dem_plan.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "core/input_error.hpp"
 #include "core/number_text.hpp"
@@ -45,11 +46,40 @@ void check_dem_parameters(const Scene& s) {
   if (!(d.settle_displacement_fraction >= 0 && d.settle_displacement_fraction < 1))
     throw InputError("dem.settle_displacement_fraction",
                      "must be in [0, 1) (got " + number_text(d.settle_displacement_fraction) + "; 0 = off)");
+  require_non_negative("dem.sleep_speed", d.sleep_speed, " m/s");
+  require_non_negative("dem.sleep_time", d.sleep_time, " s");
+  require_non_negative("dem.wake_speed", d.wake_speed, " m/s");
+  if (d.sleeping && d.sleep_time == 0 && d.settle_hold_time == 0)
+    throw InputError("dem.sleep_time", "must be positive when dem.settle_hold_time is 0 (it defaults to the hold time)");
 }
 
 void check_resolved_skin(const Scene& s) {
   if (!(s.dem.skin > 0)) throw InputError("dem.skin", "must be positive (resolve sets 0.25 x the smallest diameter)");
 }
+
+namespace {
+
+// The sleeping thresholds follow the settling rule: a sphere freezes when ten times slower than a
+// settled bed may be, for as long as the bed must stay calm, and wakes at the settled bed's speed.
+void resolve_dem_sleeping(Scene& s) {
+  DemParameters& d = s.dem;
+  std::string assumed;
+  auto fill = [&](double& value, double by_default, const char* name, const char* rule) {
+    if (value != 0) return;
+    value = by_default;
+    assumed += std::string(assumed.empty() ? "" : ", ") + "dem." + name + " = " + number_text(value) + " (" + rule + ")";
+  };
+  fill(d.sleep_speed, 0.1 * d.settle_max_velocity, "sleep_speed", "0.1 x settle_max_velocity");
+  fill(d.sleep_time, d.settle_hold_time, "sleep_time", "settle_hold_time");
+  fill(d.wake_speed, d.settle_max_velocity, "wake_speed", "settle_max_velocity");
+  if (!assumed.empty()) s.assumptions.push_back({"dem sleeping: " + assumed, {"dem"}});
+  s.warnings.push_back({"dem.sleeping: spheres slower than " + number_text(d.sleep_speed) + " m/s for " +
+                            number_text(d.sleep_time) + " s are frozen until touched; a shortcut, check it against a "
+                            "run without it",
+                        {"dem"}});
+}
+
+}  // namespace
 
 void resolve_dem(Scene& s) {
   DemParameters& d = s.dem;
@@ -68,6 +98,8 @@ void resolve_dem(Scene& s) {
                               " of the smallest diameter in dem.settle_hold_time; a shortcut, check it against a run "
                               "without it",
                           {"dem"}});
+
+  if (d.sleeping) resolve_dem_sleeping(s);
 
   const double t_rayleigh = rayleigh_time(dem_material(s.particle_material, d), d_min / 2);
   if (d.dt == 0) {

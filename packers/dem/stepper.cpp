@@ -21,6 +21,9 @@ Stepper<Model>::Stepper(WallSet walls, const Params& particle_particle, const Pa
   tally_.reserve(threads_);
   p_.reserve(capacity);
   id_.reserve(capacity);
+  asleep_.reserve(capacity);
+  wake_.reserve(capacity);
+  still_steps_.reserve(capacity);
   reference_position_.setZero(3, capacity);
 }
 
@@ -40,6 +43,9 @@ int Stepper<Model>::add(const Vec3& x, const Vec3& v, double radius, double dens
   p_.force.col(i) = mass * settings_.gravity;
   p_.torque.col(i).setZero();
   id_.push_back(i);
+  asleep_.push_back(0);
+  wake_.push_back(0);
+  still_steps_.push_back(0);
   needs_rebuild_ = true;
   return i;
 }
@@ -67,6 +73,9 @@ void Stepper<Model>::reorder(const std::vector<std::int32_t>& old_slot) {
   entries(p_.inv_mass);
   entries(p_.inv_inertia);
   entries(id_);
+  entries(asleep_);
+  entries(wake_);
+  entries(still_steps_);
 }
 
 template <class Model>
@@ -104,21 +113,27 @@ void Stepper<Model>::rebuild() {
 template <class Model>
 void Stepper<Model>::balance_blocks() {
   const int n = p_.count, nt = team_size();
-  // A list entry costs about as much as a contact test; the integration of a sphere about two.
-  constexpr std::int64_t kSphereCost = 2;
+  // In quarters of a contact test: a list entry costs about one test, the integration of a sphere
+  // about two; a sleeping sphere only reads its partners' flags (a quarter of a test each).
+  constexpr std::int64_t kSphereCost = 8, kEntryCost = 4, kSleeperCost = 1;
   auto row = [](const CompressedRows& rows, int i) -> std::int64_t {
     return i < rows.rows() ? rows.offsets[i + 1] - rows.offsets[i] : 0;
   };
+  auto cost = [&](int i) -> std::int64_t {
+    if (asleep_[i]) return kSleeperCost * (1 + row(pairs_, i));
+    return kSphereCost + kEntryCost * (row(pairs_, i) + row(wall_rows_, i));
+  };
   std::int64_t total = 0;
-  for (int i = 0; i < n; ++i) total += kSphereCost + row(pairs_, i) + row(wall_rows_, i);
+  for (int i = 0; i < n; ++i) total += cost(i);
   block_start_.assign(nt + 1, n);
   block_start_[0] = 0;
   std::int64_t done = 0;
   int b = 1;
   for (int i = 0; i < n && b < nt; ++i) {
-    done += kSphereCost + row(pairs_, i) + row(wall_rows_, i);
+    done += cost(i);
     while (b < nt && done * nt >= total * b) block_start_[b++] = i + 1;
   }
+  sleep_changes_since_balance_ = 0;
 }
 
 template <class Model>
@@ -153,6 +168,12 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
   History* pair_history = pair_history_.data();
   History* wall_history = wall_history_.data();
   Reaction* reaction = reaction_.data();
+  // Sleeping: a step skips pairs of two sleepers and flags sleepers to wake; an evaluation of forces
+  // only (the first, the last, tests) evaluates every pair and wakes no one.
+  const bool freeze = settings_.sleep_speed > 0 && then_kick;
+  const std::uint8_t* asleep = asleep_.data();
+  std::uint8_t* wake = wake_.data();
+  const double wake_speed2 = settings_.wake_speed * settings_.wake_speed;
 
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
@@ -168,18 +189,33 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
     for (int i = block_start_[b]; i < block_start_[b + 1]; ++i) {
       const Vec3 xi = x.col(i), vi = v.col(i), wi = w.col(i);
       const double ri = r[i], mi = m[i];
+      const bool i_asleep = asleep[i] != 0;
       Vec3 fi = mi * g;
       Vec3 ti = Vec3::Zero();
       for (std::int32_t k = pair_offsets[i]; k < pair_offsets[i + 1]; ++k) {
         const std::int32_t j = partners[k];
+        const bool j_asleep = asleep[j] != 0;
+        if (freeze && i_asleep && j_asleep) continue;  // frozen pair: spring and reaction keep their values
         const Vec3 d = xi - x.col(j);
         const double rj = r[j], rsum = ri + rj;
         const double dist2 = d.squaredNorm();
+        // One end asleep: the sleeper wakes when the contact opens (a spring that is not zero was
+        // touching) or when the awake end, touching it, moves faster than wake_speed.
+        const bool one_asleep = freeze && i_asleep != j_asleep;
+        const int sleeper = i_asleep ? i : j, mover = i_asleep ? j : i;
         if (dist2 >= rsum * rsum) {
+          if (one_asleep && !pair_history[k].isZero(0.0)) {
+#pragma omp atomic write
+            wake[sleeper] = 1;
+          }
           pair_history[k].setZero();  // contact open: history dropped
           reaction[k].force.setZero();
           reaction[k].torque.setZero();
           continue;
+        }
+        if (one_asleep && v.col(mover).squaredNorm() > wake_speed2) {
+#pragma omp atomic write
+          wake[sleeper] = 1;
         }
         const double dist = std::sqrt(dist2);
         ContactGeometry geo;
@@ -209,6 +245,7 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
         reaction[k].torque = -cj * arm_free;
         ++s.pairs;
       }
+      if (freeze && i_asleep) continue;  // force stays zero; walls do not move, nor do its wall contacts
       for (std::int32_t k = wall_offsets[i]; k < wall_offsets[i + 1]; ++k) {
         const WallPoint wp = closest_point(walls_.walls[wall_ids[k]], xi);
         const double overlap = ri - wp.distance;
@@ -234,6 +271,7 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
         ti -= ci * geo.normal.cross(res.tangential);
         ++s.walls;
       }
+      if (i_asleep) continue;  // a sleeper's force stays zero
       force.col(i) = fi;
       torque.col(i) = ti;
     }
@@ -242,6 +280,10 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
     // the second half kick while the sphere's data are still in cache.
     for (int b = first_block; b < blocks; b += team)
     for (int j = block_start_[b]; j < block_start_[b + 1]; ++j) {
+      if (asleep[j]) {
+        if (freeze && wake[j]) update_sleep(j, s);  // wakes at rest: its full force comes next step
+        continue;
+      }
       Vec3 f = force.col(j), tq = torque.col(j);
       for (std::int32_t e = incoming_offsets[j]; e < incoming_offsets[j + 1]; ++e) {
         f += reaction[incoming[e]].force;
@@ -250,6 +292,7 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
       force.col(j) = f;
       torque.col(j) = tq;
       if (then_kick) half_kick(j, s);
+      if (freeze) update_sleep(j, s);
     }
     tally[omp_get_thread_num()] = s;
   }
@@ -262,6 +305,10 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
     speed_limited_ += s.limited;
     touching_pairs_ += s.pairs;
     touching_walls_ += s.walls;
+    sleeping_ += s.fell_asleep - s.woke;
+    sleeps_ += s.fell_asleep;
+    wakes_ += s.woke;
+    sleep_changes_since_balance_ += s.fell_asleep + s.woke;
     if (first_bad < 0) first_bad = s.first_bad;  // thread order = slot order: the lowest bad slot
   }
   max_overlap_rel_ = std::max(max_overlap_rel_, current_max_overlap_rel_);
@@ -276,7 +323,10 @@ void Stepper<Model>::kick_drift() {
   std::vector<ThreadTally>& tally = tally_;
   tally.assign(nt, ThreadTally{});
   // Spheres added since the last rebuild: blocks must cover them before the rebuild that follows.
-  if (block_start_.size() != static_cast<std::size_t>(nt) + 1 || block_start_.back() != n) balance_blocks();
+  // Sleepers cost little: blocks are balanced again once 5 % of the spheres changed state.
+  if (block_start_.size() != static_cast<std::size_t>(nt) + 1 || block_start_.back() != n ||
+      sleep_changes_since_balance_ * 20 > n)
+    balance_blocks();
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     double worst = 0.0;
@@ -310,6 +360,29 @@ PACKBED_DEM_INLINE void Stepper<Model>::half_kick(int i, ThreadTally& s) {  // i
 }
 
 template <class Model>
+PACKBED_DEM_INLINE void Stepper<Model>::update_sleep(int i, ThreadTally& s) {
+  if (asleep_[i]) {  // flagged to wake this step
+    asleep_[i] = wake_[i] = 0;
+    still_steps_[i] = 0;
+    ++s.woke;
+    return;
+  }
+  const double slow2 = settings_.sleep_speed * settings_.sleep_speed;
+  const double spin_speed2 = p_.angular_velocity.col(i).squaredNorm() * p_.radius[i] * p_.radius[i];
+  if (p_.velocity.col(i).squaredNorm() >= slow2 || spin_speed2 >= slow2) {
+    still_steps_[i] = 0;
+    return;
+  }
+  if (++still_steps_[i] < settings_.sleep_steps) return;
+  asleep_[i] = 1;
+  p_.velocity.col(i).setZero();
+  p_.angular_velocity.col(i).setZero();
+  p_.force.col(i).setZero();  // the first half kick after it wakes adds nothing
+  p_.torque.col(i).setZero();
+  ++s.fell_asleep;
+}
+
+template <class Model>
 void Stepper<Model>::report_non_finite(int i) const {
   std::ostringstream msg;
   msg << "DEM: non-finite state of particle " << id_[i] << " at step " << steps_ + 1 << " (t = " << time_
@@ -327,6 +400,7 @@ void Stepper<Model>::step() {
   time_ += settings_.dt;
   ++steps_;
   particle_steps_ += p_.count;
+  awake_particle_steps_ += p_.count - sleeping_;
 }
 
 template <class Model>

@@ -44,6 +44,13 @@ struct StepperSettings {
   // machine far more); fewer threads are then used. The choice depends only on the sphere count, so
   // runs stay reproducible for a given thread count.
   int min_particles_per_thread = 600;
+  // Sleeping (a shortcut; 0 = off): a sphere whose speed and surface spin speed stay below
+  // sleep_speed for sleep_steps steps is frozen (no force, no motion, its contacts with other
+  // sleepers not evaluated). It wakes when a touching awake sphere moves faster than wake_speed, or
+  // when one of its contacts opens (a support or a neighbour has left).
+  double sleep_speed = 0.0;        // [m/s]
+  std::int64_t sleep_steps = 0;
+  double wake_speed = 0.0;         // [m/s]
 };
 
 template <class Model>
@@ -94,6 +101,13 @@ class Stepper {
   std::int64_t capped_contacts() const { return capped_contacts_; }   // contact-steps with capped overlap
   std::int64_t speed_limited() const { return speed_limited_; }       // sphere-steps with clamped speed
   int touching_pairs() const { return touching_pairs_; }
+  // Sleeping (settings.sleep_speed > 0): spheres asleep now, sphere-steps spent awake, and the
+  // times a sphere fell asleep or was woken since construction.
+  int sleeping() const { return sleeping_; }
+  std::int64_t awake_particle_steps() const { return awake_particle_steps_; }
+  std::int64_t sleeps() const { return sleeps_; }
+  std::int64_t wakes() const { return wakes_; }
+  bool asleep(int slot) const { return asleep_[slot] != 0; }
   int touching_walls() const { return touching_walls_; }
 
   // Recomputes forces for the current state without moving anything or advancing the tangential
@@ -115,6 +129,7 @@ class Stepper {
   void evaluate_forces(double history_dt, bool then_kick);
   void kick_drift();  // half kick + drift; tracks displacement since the last rebuild
   void half_kick(int i, ThreadTally& tally);  // second half kick of sphere i, non-finite guard, speed limit
+  void update_sleep(int i, ThreadTally& tally);  // after the kick: wake, count still steps, fall asleep
   void report_non_finite(int slot) const;
   void balance_blocks();  // block_start_ for the current team, lists and count
 
@@ -124,6 +139,10 @@ class Stepper {
   ParticleArrays p_;
   Eigen::Matrix3Xd reference_position_;  // positions at the last rebuild
   std::vector<std::int32_t> id_;  // insertion id of the sphere in each slot
+  // Sleeping, per slot: frozen or not, steps spent slow, and the wake flag set by any thread's pair
+  // loop this step (atomic writes of 1) and read after the barrier by the slot's owner.
+  std::vector<std::uint8_t> asleep_, wake_;
+  std::vector<std::int32_t> still_steps_;
   CompressedRows pairs_, wall_rows_, incoming_;
   std::vector<History> pair_history_, wall_history_;
   // What pair k (i < j) does to j, stored by i's thread and summed by j's (see the top of the file).
@@ -142,6 +161,7 @@ class Stepper {
     double max_displacement2 = 0.0;
     std::int64_t capped = 0, limited = 0;
     int pairs = 0, walls = 0;
+    int fell_asleep = 0, woke = 0;
     int first_bad = -1;
   };
   std::vector<ThreadTally> tally_;
@@ -161,6 +181,9 @@ class Stepper {
   double current_max_overlap_rel_ = 0.0, max_overlap_rel_ = 0.0;
   std::int64_t capped_contacts_ = 0, speed_limited_ = 0;
   int touching_pairs_ = 0, touching_walls_ = 0;
+  int sleeping_ = 0;
+  int sleep_changes_since_balance_ = 0;
+  std::int64_t awake_particle_steps_ = 0, sleeps_ = 0, wakes_ = 0;
 };
 
 }  // namespace packbed::dem

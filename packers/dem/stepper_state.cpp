@@ -8,7 +8,7 @@
 namespace packbed::dem {
 namespace {
 
-constexpr const char* kTag = "packbed dem stepper state v1";
+constexpr const char* kTag = "packbed dem stepper state v2";
 
 void write_rows(StateWriter& out, const CompressedRows& rows) {
   out.values(rows.offsets);
@@ -54,6 +54,8 @@ void Stepper<Model>::write_state(StateWriter& out) const {
     out.columns(*a, n);
   for (const Eigen::VectorXd* a : {&p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia}) out.columns(a->transpose(), n);
   out.values(id_);
+  out.values(asleep_);
+  out.values(still_steps_);
   for (const CompressedRows* rows : {&pairs_, &wall_rows_, &incoming_}) write_rows(out, *rows);
   write_history(out, pair_history_);
   write_history(out, wall_history_);
@@ -71,6 +73,10 @@ void Stepper<Model>::write_state(StateWriter& out) const {
   out.value(touching_pairs_);
   out.value(touching_walls_);
   out.value(largest_team_);
+  out.value(sleeping_);
+  out.value(awake_particle_steps_);
+  out.value(sleeps_);
+  out.value(wakes_);
 }
 
 template <class Model>
@@ -89,10 +95,13 @@ void Stepper<Model>::read_state(StateReader& in) {
   }
   p_.count = n;
   id_ = in.values<std::int32_t>();
+  asleep_ = in.values<std::uint8_t>();
+  still_steps_ = in.values<std::int32_t>();
+  wake_.assign(id_.size(), 0);  // flags live within one step only
   pairs_ = read_rows(in);
   wall_rows_ = read_rows(in);
   incoming_ = read_rows(in);
-  if (static_cast<int>(id_.size()) != n || pairs_.rows() > n || wall_rows_.rows() > n)
+  if (static_cast<int>(id_.size()) != n || asleep_.size() != id_.size() || still_steps_.size() != id_.size() || pairs_.rows() > n || wall_rows_.rows() > n)
     throw StateFileError("the state file's lists do not match its spheres");
   pair_history_ = read_history(in, pairs_.partners.size());
   wall_history_ = read_history(in, wall_rows_.partners.size());
@@ -110,6 +119,10 @@ void Stepper<Model>::read_state(StateReader& in) {
   touching_pairs_ = in.value<int>();
   touching_walls_ = in.value<int>();
   largest_team_ = in.value<int>();
+  sleeping_ = in.value<int>();
+  awake_particle_steps_ = in.value<std::int64_t>();
+  sleeps_ = in.value<std::int64_t>();
+  wakes_ = in.value<std::int64_t>();
   reaction_.assign(pairs_.partners.size(), Reaction{Vec3::Zero(), Vec3::Zero()});
   balance_blocks();
 }

@@ -126,3 +126,23 @@ TEST_CASE("A pour checkpointed on two threads resumes on one or two threads to t
     CHECK((resumed.packing.centres - plain.packing.centres).cwiseAbs().maxCoeff() == 0.0);
   }
 }
+
+TEST_CASE("A pour with sleeping stopped while spheres sleep resumes to the same bits", "[regression]") {
+  const Scene scene = small_pour_scene(DemParameters::Pouring::rain, 150, [](Scene& s) { s.dem.sleeping = true; });
+  const std::vector<double> radii(150, 1e-3);
+  const DemResult plain = dem_pack(scene, radii, 1);
+  REQUIRE(plain.stats.settled);
+  REQUIRE(plain.stats.sleeps > 0);
+
+  const auto dir = packbed::testing::scratch_dir("packbed_checkpoint");
+  DemCheckpoints checkpoints{(dir / "sleeping.state").string(), 0.0, false};
+  // 20,000 steps: 0.08 s, the first spheres have slept.
+  CHECK_THROWS_AS(dem_pack(scene, radii, 1, stop_at_call(20), checkpoints), DemInterrupted);
+  checkpoints.resume = true;
+  const DemResult resumed = dem_pack(scene, radii, 1, {}, checkpoints);
+  CHECK(resumed.stats.steps == plain.stats.steps);
+  CHECK(resumed.stats.sleeps == plain.stats.sleeps);
+  CHECK(resumed.stats.wakes == plain.stats.wakes);
+  CHECK(resumed.stats.mean_awake_fraction == plain.stats.mean_awake_fraction);
+  CHECK((resumed.packing.centres - plain.packing.centres).cwiseAbs().maxCoeff() == 0.0);
+}
