@@ -37,6 +37,9 @@ void add_scene_overrides(CLI::App& app, SceneOptions& o) {
   app.add_option("--wall-friction", o.wall_friction, "particle-wall friction coefficient")->group(kOverridesGroup);
   app.add_option("--wall-thickness", o.wall_thickness, "thickness of inserts and plates [m]")->group(kOverridesGroup);
   app.add_option("--seed", o.seed, "random seed (0 .. 18446744073709551615)")->check(seed_validator())->group(kOverridesGroup);
+  app.add_flag("--dem-sleeping", o.dem_sleeping,
+               "dem: freeze spheres at rest until something touches them (a shortcut, dem.sleeping; about half the time)")
+      ->group(kOverridesGroup);
 }
 
 nlohmann::json overrides_json(const CLI::App& app) {
@@ -47,6 +50,10 @@ nlohmann::json overrides_json(const CLI::App& app) {
     std::replace(key.begin(), key.end(), '-', '_');
     if (opt->count() == 0) {
       j[key] = nullptr;
+      continue;
+    }
+    if (opt->get_type_size() == 0) {  // a flag
+      j[key] = true;
       continue;
     }
     // As the number it names when it is one, so a record keeps comparing equal however it was typed.
@@ -133,6 +140,7 @@ Scene scene_from_options(const SceneOptions& o) {
   if (o.wall_friction) s.particle_wall.friction = *o.wall_friction;
   if (o.wall_thickness) s.inserts.thickness = s.plates.thickness = *o.wall_thickness;
   if (o.seed) s.seed = *o.seed;
+  if (o.dem_sleeping) s.dem.sleeping = true;
   return s;
 }
 

@@ -20,6 +20,7 @@ struct SceneOptions {
   std::optional<std::int64_t> particles;
   std::optional<std::string> material;
   std::optional<std::uint64_t> seed;
+  bool dem_sleeping = false;  // --dem-sleeping: dem.sleeping = true
 };
 
 void add_scene_options(CLI::App& app, SceneOptions& options);

@@ -187,9 +187,15 @@ void Stepper<Model>::evaluate_forces(double history_dt, bool then_kick) {
     // Own row and walls: the force on i from every contact i takes part in as the lower slot.
     for (int b = first_block; b < blocks; b += team)
     for (int i = block_start_[b]; i < block_start_[b + 1]; ++i) {
+      const bool i_asleep = asleep[i] != 0;
+      if (freeze && i_asleep) {  // most sleepers have only sleeping partners in their row: nothing to do
+        bool awake_partner = false;
+        for (std::int32_t k = pair_offsets[i]; k < pair_offsets[i + 1] && !awake_partner; ++k)
+          awake_partner = asleep[partners[k]] == 0;
+        if (!awake_partner) continue;
+      }
       const Vec3 xi = x.col(i), vi = v.col(i), wi = w.col(i);
       const double ri = r[i], mi = m[i];
-      const bool i_asleep = asleep[i] != 0;
       Vec3 fi = mi * g;
       Vec3 ti = Vec3::Zero();
       for (std::int32_t k = pair_offsets[i]; k < pair_offsets[i + 1]; ++k) {
@@ -333,6 +339,8 @@ void Stepper<Model>::kick_drift() {
     const int blocks = static_cast<int>(block_start_.size()) - 1;
     for (int b = omp_get_thread_num(); b < blocks; b += omp_get_num_threads())
     for (int i = block_start_[b]; i < block_start_[b + 1]; ++i) {
+      // A sleeper has no velocity or force, and its displacement is already in the maximum.
+      if (asleep_[i]) continue;
       p_.velocity.col(i) += (half * p_.inv_mass[i]) * p_.force.col(i);
       p_.angular_velocity.col(i) += (half * p_.inv_inertia[i]) * p_.torque.col(i);
       p_.position.col(i) += dt * p_.velocity.col(i);

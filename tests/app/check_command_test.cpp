@@ -152,7 +152,7 @@ TEST_CASE("check echoes a re-loadable resolved scene and writes it with --out", 
 TEST_CASE("command-line overrides reach the resolved scene", "[unit]") {
   const Run r = run("check --preset b --inserts 2 --particles 60000 --fill-height 0.05 --material polypropylene "
                     "--friction 0.11 --wall-friction 0.5 --wall-thickness 0.001 --container-diameter 0.1 --seed 9 "
-                    "--particle-diameter 0.002");
+                    "--particle-diameter 0.002 --dem-sleeping");
   REQUIRE(r.code == 0);
   const packbed::Scene s = packbed::parse_scene_toml(r.out, "stdout");
   CHECK(s.seed == 9);
@@ -169,6 +169,9 @@ TEST_CASE("command-line overrides reach the resolved scene", "[unit]") {
   CHECK(s.particle_particle.friction == 0.11);  // --friction after --material
   CHECK(s.particle_wall.friction == 0.5);
   CHECK(s.particle_wall.restitution == 0.66);
+  CHECK(s.dem.sleeping);
+  CHECK(s.dem.sleep_speed == Approx(0.1 * s.dem.settle_max_velocity));  // resolved
+  CHECK_FALSE(packbed::parse_scene_toml(run("check --preset b").out, "stdout").dem.sleeping);
 }
 
 TEST_CASE("check --method prints only the notes that concern that packer", "[unit]") {
