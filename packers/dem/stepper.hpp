@@ -95,7 +95,8 @@ class Stepper {
   double kinetic_energy() const;
   double max_speed() const;
   // Largest overlap / smaller diameter of the pair (own diameter for walls): in the last force
-  // evaluation, and the largest seen since construction.
+  // evaluation, and the largest seen since construction. With sleepers, a step's figures and the
+  // touching counts below cover only the contacts it evaluated; compute_forces() evaluates all.
   double current_max_overlap_rel() const { return current_max_overlap_rel_; }
   double max_overlap_rel() const { return max_overlap_rel_; }
   std::int64_t capped_contacts() const { return capped_contacts_; }   // contact-steps with capped overlap
