@@ -163,6 +163,9 @@ void run_liggghts_export(const CLI::App& cmd, const ExportOptions& o) {
                                                                    : LiggghtsInsertion::largest;
   write_liggghts_deck(scene, draw_radii(scene), dir.directory(""), insertion);
   dir.commit();
+  if (scene.dem.sleeping)
+    std::cerr << "packbed: warning: dem.sleeping has no LIGGGHTS counterpart: the deck integrates every sphere "
+                 "(compare it with a dem run without sleeping)\n";
   std::cout << "LIGGGHTS 3.8 deck written to " << (out / "in.packbed").string() << "\n"
             << "run: cd " << out.string() << " && mpirun -np 2 liggghts -in in.packbed\n"
             << "then: packbed analyse " << (out / "packing.dump").string() << " <same scene options> --out DIR\n";

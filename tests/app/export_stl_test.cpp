@@ -78,3 +78,17 @@ TEST_CASE("export stl --packing: manifest, files, bed porosity, shrink change", 
   CHECK(fs::exists(out / "particles.stl"));
   CHECK(manifest["solids"].back()["triangles"] == 1500 * 80);
 }
+
+TEST_CASE("export liggghts with --dem-sleeping says the deck integrates every sphere", "[unit]") {
+  const fs::path out = scratch_dir() / "deck_sleeping";
+  fs::remove_all(out);
+  const auto plain = run_packbed("export liggghts --scene '" + small_scene + "' --out '" + out.string() + "'");
+  REQUIRE(plain.code == 0);
+  CHECK(plain.err.find("no LIGGGHTS counterpart") == std::string::npos);
+  fs::remove_all(out);
+  const auto r = run_packbed("export liggghts --scene '" + small_scene + "' --dem-sleeping --out '" + out.string() + "'");
+  REQUIRE(r.code == 0);
+  CHECK(r.err.find("dem.sleeping has no LIGGGHTS counterpart") != std::string::npos);
+  CHECK(fs::exists(out / "in.packbed"));
+  fs::remove_all(out);
+}
