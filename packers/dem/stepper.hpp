@@ -102,14 +102,13 @@ class Stepper {
   std::int64_t capped_contacts() const { return capped_contacts_; }   // contact-steps with capped overlap
   std::int64_t speed_limited() const { return speed_limited_; }       // sphere-steps with clamped speed
   int touching_pairs() const { return touching_pairs_; }
+  int touching_walls() const { return touching_walls_; }
   // Sleeping (settings.sleep_speed > 0): spheres asleep now, sphere-steps spent awake, and the
   // times a sphere fell asleep or was woken since construction.
   int sleeping() const { return sleeping_; }
   std::int64_t awake_particle_steps() const { return awake_particle_steps_; }
   std::int64_t sleeps() const { return sleeps_; }
   std::int64_t wakes() const { return wakes_; }
-  bool asleep(int slot) const { return asleep_[slot] != 0; }
-  int touching_walls() const { return touching_walls_; }
 
   // Recomputes forces for the current state without moving anything or advancing the tangential
   // springs (tests inspect forces).

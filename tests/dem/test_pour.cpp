@@ -11,6 +11,7 @@
 #include "geometry/wall_set.hpp"
 #include "packers/dem/dem_packer.hpp"
 #include "tests/dem/dem_test_support.hpp"
+#include "tests/refused_key.hpp"
 
 using namespace packbed;
 using packbed::dem::test::small_pour_scene;
@@ -168,14 +169,7 @@ TEST_CASE("a DEM step above 0.2 Rayleigh times is warned about once, by resolve"
 
 TEST_CASE("dem_pack takes its rain slab and skin from the resolved scene only", "[unit]") {
   const std::vector<double> radii(10, 1e-3);
-  auto key_of = [&](const Scene& scene) {
-    try {
-      dem_pack(scene, radii, 1);
-    } catch (const InputError& e) {
-      return e.key();
-    }
-    return std::string("none");
-  };
+  auto key_of = [&](const Scene& scene) { return packbed::test::refused_key([&] { dem_pack(scene, radii, 1); }); };
   Scene scene = small_pour_scene(DemParameters::Pouring::rain, 10);
   scene.dem.insertion_z_min = scene.dem.insertion_z_max = 0;  // as if never resolved: no rule of its own
   CHECK(key_of(scene) == "dem.insertion_z_max");

@@ -6,13 +6,14 @@
 
 #include <cmath>
 
-#include "core/input_error.hpp"
 #include "packers/dem/dem_packer.hpp"
 #include "tests/dem/dem_test_support.hpp"
+#include "tests/refused_key.hpp"
 
 using namespace packbed;
 using namespace packbed::dem;
 using namespace packbed::dem::test;
+using packbed::test::refused_key;
 
 namespace {
 
@@ -124,18 +125,13 @@ TEST_CASE("dem sleeping: thresholds resolved from the settling rule, bad ones re
   CHECK(scene.dem.sleep_speed == Approx(0.1 * scene.dem.settle_max_velocity));
   CHECK(scene.dem.sleep_time == scene.dem.settle_hold_time);
   CHECK(scene.dem.wake_speed == scene.dem.settle_max_velocity);
-  auto refused_key = [](const std::function<void(Scene&)>& change) -> std::string {
-    try {
-      small_pour_scene(DemParameters::Pouring::rain, 10, change);
-    } catch (const InputError& e) {
-      return e.key();
-    }
-    return "";
+  auto resolved_with = [](const std::function<void(Scene&)>& change) {
+    return [change] { small_pour_scene(DemParameters::Pouring::rain, 10, change); };
   };
-  CHECK(refused_key([](Scene& s) { s.dem.sleep_speed = -1; }) == "dem.sleep_speed");
-  CHECK(refused_key([](Scene& s) { s.dem.wake_speed = -1; }) == "dem.wake_speed");
-  CHECK(refused_key([](Scene& s) {
+  CHECK(refused_key(resolved_with([](Scene& s) { s.dem.sleep_speed = -1; })) == "dem.sleep_speed");
+  CHECK(refused_key(resolved_with([](Scene& s) { s.dem.wake_speed = -1; })) == "dem.wake_speed");
+  CHECK(refused_key(resolved_with([](Scene& s) {
           s.dem.sleeping = true;
           s.dem.settle_hold_time = 0;
-        }) == "dem.sleep_time");
+        })) == "dem.sleep_time");
 }

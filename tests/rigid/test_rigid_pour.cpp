@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "core/input_error.hpp"
 #include "packers/resolve/scene_resolution.hpp"
 #include "core/size_distribution.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/rigid/rigid_packer.hpp"
+#include "tests/refused_key.hpp"
 
 using namespace packbed;
 
@@ -60,14 +60,9 @@ Check check(const Scene& scene, const Packing& p) {
 
 RigidResult pour(const Scene& s) { return rigid_pack(s, draw_radii(s), 1); }
 
-// The key of the InputError a pour of `s` is refused with ("none" if it is not refused).
+// The key of the InputError a pour of `s` is refused with ("" if it is not refused).
 std::string refused_key(const Scene& s) {
-  try {
-    pour(s);
-  } catch (const InputError& e) {
-    return e.key();
-  }
-  return "none";
+  return packbed::test::refused_key([&] { pour(s); });
 }
 
 void require_valid(const Scene& s, const RigidResult& res) {
