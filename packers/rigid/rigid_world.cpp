@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "geometry/wall.hpp"
+#include "packers/rigid/overlap_push.hpp"
 
 namespace packbed::rigid {
 namespace {
@@ -375,15 +376,15 @@ void World::warm_start() {
   }
 }
 
-// The solver's copy of the step. The contacts fall into kGroups slabs across x (cut at quantiles
-// of the contacts, so the slabs hold alike shares) and a boundary group: a contact whose two
-// movable spheres lie in different slabs. Slabs share no movable sphere, so their sweeps can run at
-// once; the boundary follows. The awake spheres get solver slots slab by slab, in cell order within
-// a slab, so a contact's two spheres lie near each other in memory. Within a group the first
-// contact of every sphere comes first, then every second one, and so on, spheres in slot order:
-// a sphere's contacts back to back would make each update wait for the one before. The order
-// depends on the contacts alone, so the packing is the same for any thread count.
-void World::load_solver() {
+// The contacts fall into kGroups slabs across x (cut at quantiles of the contacts, so the slabs
+// hold alike shares) and a boundary group: a contact whose two movable spheres lie in different
+// slabs. Slabs share no movable sphere, so their sweeps (the solver's, and the end-of-pour
+// projection's) can run at once; the boundary follows. The awake spheres get solver slots slab by
+// slab, in cell order within a slab, so a contact's two spheres lie near each other in memory.
+// Within a group the first contact of every sphere comes first, then every second one, and so on,
+// spheres in slot order: a sphere's contacts back to back would make each update wait for the one
+// before. The order depends on the contacts alone, so the packing is the same for any thread count.
+void World::group_contacts() {
   std::vector<double>& xs = scratch_.contact_x;
   xs.clear();
   for (const Contact& c : contacts_) xs.push_back(x_[c.a].x());
@@ -404,16 +405,13 @@ void World::load_solver() {
   per_slab.assign(kGroups + 1, 0);
   for (std::int32_t i : awake_ids_) ++per_slab[slab(i) + 1];
   std::partial_sum(per_slab.begin(), per_slab.end(), per_slab.begin());
-  const std::int32_t static_slot = static_cast<std::int32_t>(awake_ids_.size());
-  solver_.set_bodies(static_slot);
   std::vector<std::int32_t>& by_slot = scratch_.sphere_of_slot;
-  by_slot.resize(static_cast<std::size_t>(static_slot));
+  by_slot.resize(awake_ids_.size());
   for (const SphereBins::Entry& e : bins_.moving()) {
     if (!awake_[e.id]) continue;
     const std::int32_t slot = per_slab[slab(e.id)]++;
     solver_slot_[e.id] = slot;
     by_slot[slot] = e.id;
-    solver_.set_body(slot, v_[e.id], w_[e.id]);
   }
   // Each awake sphere's run of contacts (the list is grouped by a), and each contact's group and
   // rank in its run.
@@ -443,6 +441,16 @@ void World::load_solver() {
   order_.resize(contacts_.size());
   for (std::int32_t i : by_slot)
     for (std::int32_t k = contact_begin_[i]; k < contact_end_[i]; ++k) order_[start[key[k]]++] = k;
+}
+
+// The solver's copy of the step, in the order of group_contacts.
+void World::load_solver() {
+  const std::int32_t static_slot = static_cast<std::int32_t>(awake_ids_.size());
+  solver_.set_bodies(static_slot);
+  for (std::int32_t slot = 0; slot < static_slot; ++slot) {
+    const std::int32_t i = scratch_.sphere_of_slot[slot];
+    solver_.set_body(slot, v_[i], w_[i]);
+  }
   std::vector<SolverContact>& rows = solver_.contacts();
   rows.resize(contacts_.size());
   for (std::size_t p = 0; p < contacts_.size(); ++p) {
@@ -483,28 +491,7 @@ void World::store_solver() {
   }
 }
 
-// Out to a gap of half the tolerance: a push to exactly touching is undone by round-off.
-double World::pair_push(const Contact& c, double tolerance_rel, Vec3& n) const {
-  const Vec3 d = x_[c.a] - x_[c.b];
-  // Most pairs are apart: skip the square root when the centres are clearly farther than touching.
-  const double touching = r_[c.a] + r_[c.b];
-  if (d.squaredNorm() > touching * touching * (1 + 1e-9)) return 0.0;
-  const double dist = d.norm();
-  const double overlap = r_[c.a] + r_[c.b] - dist;
-  const double clearance = tolerance_rel * std::min(r_[c.a], r_[c.b]);
-  if (overlap <= clearance || dist == 0) return 0.0;
-  n = d / dist;
-  return overlap + 0.5 * clearance;
-}
-
-bool World::push_off_wall(const Contact& c, double tolerance_rel) {
-  const WallPoint wp = closest_point(walls_.walls[-1 - c.b], x_[c.a]);
-  const double overlap = r_[c.a] - wp.distance;
-  if (overlap <= tolerance_rel * r_[c.a]) return false;
-  x_[c.a] += (overlap + 0.5 * tolerance_rel * r_[c.a]) * wp.normal;
-  return true;
-}
-
+// A push moves sphere a, and b unless it is an obstacle (a wall, or a sleeper: its share is 0).
 bool World::project_sweep(double tolerance_rel) {
   bool moved = false;
   for (const Contact& c : contacts_) {
@@ -514,11 +501,11 @@ bool World::project_sweep(double tolerance_rel) {
       const int b = c.b;
       const double wb = contact_inverse_mass(b);
       Vec3 n;
-      const double push = pair_push(c, tolerance_rel, n);
+      const double push = pair_push(x_[a], r_[a], x_[b], r_[b], tolerance_rel, n);
       if (push == 0) continue;
       x_[a] += (wa / (wa + wb)) * push * n;
       x_[b] -= (wb / (wa + wb)) * push * n;
-    } else if (!push_off_wall(c, tolerance_rel)) {
+    } else if (!push_off_wall(walls_.walls[-1 - c.b], x_[a], r_[a], tolerance_rel)) {
       continue;
     }
     moved = true;
@@ -534,6 +521,27 @@ int World::project_overlaps(int sweeps, double tolerance_rel) {
     if (!project_sweep(tolerance_rel)) break;
   }
   return s;
+}
+
+// The same sweeps at the end of the pour, every sphere movable, on threads: on a copy in the solver
+// slots and the sweep groups of group_contacts (grouped_projection.hpp).
+int World::project_overlaps_in_groups(int sweeps, double tolerance_rel) {
+  group_contacts();
+  std::vector<GroupedProjection::Body>& bodies = final_projection_.bodies();
+  bodies.resize(awake_ids_.size());
+  for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
+    const std::int32_t i = scratch_.sphere_of_slot[slot];
+    bodies[slot] = GroupedProjection::Body{x_[i], r_[i], inv_mass_[i]};
+  }
+  std::vector<GroupedProjection::Pair>& pairs = final_projection_.pairs();
+  pairs.resize(contacts_.size());
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const Contact& c = contacts_[order_[p]];
+    pairs[p] = GroupedProjection::Pair{solver_slot_[c.a], c.b >= 0 ? solver_slot_[c.b] : c.b};
+  }
+  const int run = final_projection_.run(group_start_, walls_, sweeps, tolerance_rel, settings_.threads, counters_.projections);
+  for (std::size_t slot = 0; slot < bodies.size(); ++slot) x_[scratch_.sphere_of_slot[slot]] = bodies[slot].x;
+  return run;
 }
 
 // At the end of a pour the bed is compressed a little everywhere (what the unconverged sweeps left).
@@ -560,13 +568,13 @@ int World::project_upward(int sweeps, double tolerance_rel) {
       if (c.b >= 0) {
         const int b = c.b;
         Vec3 n;
-        const double push = pair_push(c, tolerance_rel, n);
+        const double push = pair_push(x_[a], r_[a], x_[b], r_[b], tolerance_rel, n);
         if (push == 0) continue;
         if (x_[a].z() >= x_[b].z())
           x_[a] += push * n;
         else
           x_[b] -= push * n;
-      } else if (!push_off_wall(c, tolerance_rel)) {
+      } else if (!push_off_wall(walls_.walls[-1 - c.b], x_[a], r_[a], tolerance_rel)) {
         continue;
       }
       moved = true;
@@ -642,6 +650,7 @@ void World::step() {
   }
   find_contacts();
   warm_start();
+  group_contacts();
   load_solver();
   const double tolerance = settings_.sweep_tolerance * min_weight_impulse_;
   bool converged = true;
@@ -682,7 +691,7 @@ double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
     find_contacts();
     v_ = std::move(saved_v);
     counters_.final_sweeps +=
-        round < kRounds ? project_overlaps(max_sweeps, tolerance_rel) : project_upward(max_sweeps, tolerance_rel);
+        round < kRounds ? project_overlaps_in_groups(max_sweeps, tolerance_rel) : project_upward(max_sweeps, tolerance_rel);
     worst = max_overlap_rel();
     if (worst <= tolerance_rel) break;
   }

@@ -25,6 +25,7 @@
 #include "core/vec.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/rigid/contact_solver.hpp"
+#include "packers/rigid/grouped_projection.hpp"
 #include "packers/rigid/neighbour_lists.hpp"
 #include "packers/rigid/sphere_bins.hpp"
 
@@ -148,6 +149,8 @@ class World {
   void find_contacts();
   void warm_start();
   static constexpr int kGroups = 4;  // slabs of contacts swept at once
+  // The contacts' sweep groups and order (order_, group_start_) and the awake spheres' solver slots.
+  void group_contacts();
   void load_solver();
   // The sweep limit of this step: max_sweeps, or sweeps_per_layer per layer of the awake load-bearing
   // spheres.
@@ -155,15 +158,13 @@ class World {
   void store_solver();
   // u = relative velocity of a's surface point.
   Vec3 sphere_contact_velocity(const Contact& c) const;
-  // One sweep of mass-weighted pushes over the contacts; returns whether it moved a sphere.
+  // One sweep of mass-weighted pushes (overlap_push.hpp) over the contacts; returns whether it
+  // moved a sphere.
   bool project_sweep(double tolerance);
   // Sweeps until one moves nothing, or `sweeps`; returns the sweeps run.
   int project_overlaps(int sweeps, double tolerance);
-  // A pair contact's overlap beyond tolerance_rel x the smaller radius, as the push that parts it
-  // (0 if none) along n (from b to a).
-  double pair_push(const Contact& c, double tolerance_rel, Vec3& n) const;
-  // Pushes a wall contact's sphere off the wall if it overlaps beyond tolerance_rel x its radius.
-  bool push_off_wall(const Contact& c, double tolerance_rel);
+  // The same at the end of the pour, every sphere movable, on threads (grouped_projection.hpp).
+  int project_overlaps_in_groups(int sweeps, double tolerance);
   // The final projection's sweeps for a bed project_overlaps leaves above the tolerance: the
   // contacts bottom-up, each moving only its upper sphere, then one project_sweep; returns the
   // sweeps run.
@@ -226,6 +227,7 @@ class World {
     std::vector<int> key;                     // per contact: group and rank in its sphere's run
     std::vector<std::int32_t> key_start;      // first row of each key
   } scratch_;
+  GroupedProjection final_projection_;  // its working copy, kept between rounds
   std::vector<char> supported_;
   WorldCounters counters_;
 };

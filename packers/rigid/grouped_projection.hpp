@@ -1,0 +1,45 @@
+#pragma once
+// The end-of-pour overlap projection, on threads.
+//
+// With every sphere movable, the last projection runs thousands of sweeps over every contact of
+// the bed (the pour leaves it compressed a little everywhere, and a sweep moves that excess about
+// one layer). It works on a copy: the spheres in the world's solver slots (slab by slab, so the
+// threads write far apart in memory; on the world's own arrays, in index order, two threads'
+// writes shared cache lines and the sweeps took 2.7 times as long as on one thread) and the
+// contacts in the world's sweep groups. The slabs share no sphere and are swept at once, the
+// boundary group after them; the order depends on the contacts alone, so the result is the same
+// for any thread count.
+#include <cstdint>
+#include <vector>
+
+#include "core/vec.hpp"
+#include "geometry/wall_set.hpp"
+
+namespace packbed::rigid {
+
+class GroupedProjection {
+ public:
+  struct Body {
+    Vec3 x;
+    double r = 0, inv_mass = 0;
+  };
+  struct Pair {
+    std::int32_t a = 0, b = 0;  // body slots; b < 0: the wall -1 - b
+  };
+  std::vector<Body>& bodies() { return bodies_; }
+  std::vector<Pair>& pairs() { return pairs_; }  // in sweep order, group by group
+
+  // Sweeps until one moves nothing, or max_sweeps; group g holds pairs [group_start[g],
+  // group_start[g + 1]), the last group is the boundary. Returns the sweeps run; `pushes` counts
+  // the pushes.
+  int run(const std::vector<std::int32_t>& group_start, const WallSet& walls, int max_sweeps, double tolerance_rel,
+          int threads, std::int64_t& pushes);
+
+ private:
+  std::int64_t sweep(std::int32_t begin, std::int32_t end, const WallSet& walls, double tolerance_rel);
+
+  std::vector<Body> bodies_;
+  std::vector<Pair> pairs_;
+};
+
+}  // namespace packbed::rigid

@@ -1,0 +1,38 @@
+#pragma once
+// The overlap projection's push, owned here once: how far a pair of spheres, or a sphere and a
+// wall, is pushed apart when it overlaps by more than a tolerance. Used by the step's projection
+// and the end-of-pour one (rigid_world.cpp, grouped_projection.cpp).
+#include <algorithm>
+
+#include "core/vec.hpp"
+#include "geometry/wall.hpp"
+
+namespace packbed::rigid {
+
+// A pair's overlap beyond tolerance_rel x the smaller radius, as the push that parts it to a gap
+// of half the tolerance (0 if none: a push to exactly touching is undone by round-off), along n
+// (from b to a).
+inline double pair_push(const Vec3& xa, double ra, const Vec3& xb, double rb, double tolerance_rel, Vec3& n) {
+  const Vec3 d = xa - xb;
+  // Most pairs are apart: skip the square root when the centres are clearly farther than touching.
+  const double touching = ra + rb;
+  if (d.squaredNorm() > touching * touching * (1 + 1e-9)) return 0.0;
+  const double dist = d.norm();
+  const double overlap = touching - dist;
+  const double clearance = tolerance_rel * std::min(ra, rb);
+  if (overlap <= clearance || dist == 0) return 0.0;
+  n = d / dist;
+  return overlap + 0.5 * clearance;
+}
+
+// Moves a sphere off a wall it overlaps by more than tolerance_rel x its radius, to a gap of half
+// that; returns whether it moved.
+inline bool push_off_wall(const Wall& wall, Vec3& x, double r, double tolerance_rel) {
+  const WallPoint wp = closest_point(wall, x);
+  const double overlap = r - wp.distance;
+  if (overlap <= tolerance_rel * r) return false;
+  x += (overlap + 0.5 * tolerance_rel * r) * wp.normal;
+  return true;
+}
+
+}  // namespace packbed::rigid
