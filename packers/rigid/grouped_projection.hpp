@@ -3,12 +3,12 @@
 //
 // With every sphere movable, the last projection runs thousands of sweeps over every contact of
 // the bed (the pour leaves it compressed a little everywhere, and a sweep moves that excess about
-// one layer). It works on a copy: the spheres in the world's solver slots (slab by slab, so the
-// threads write far apart in memory; on the world's own arrays, in index order, two threads'
-// writes shared cache lines and the sweeps took 2.7 times as long as on one thread) and the
-// contacts in the world's sweep groups. The slabs share no sphere and are swept at once, the
-// boundary group after them; the order depends on the contacts alone, so the result is the same
-// for any thread count.
+// one layer). It works on a copy: the spheres in the world's solver slots, slab by slab, so that
+// the threads write far apart in memory, and the contacts in the world's sweep groups. (Swept on
+// the world's own arrays, where the spheres are in index order, two threads' writes shared cache
+// lines and took 2.7 times as long as one thread's sweeps in the contacts' order.) The slabs share
+// no sphere and are swept at once, the boundary group after them; the order depends on the
+// contacts alone, so the result is the same for any thread count.
 #include <cstdint>
 #include <vector>
 

@@ -142,11 +142,13 @@ TEST_CASE("rigid: the same seed gives an identical packing, another seed a diffe
 }
 
 TEST_CASE("rigid: two threads give the packing of one", "[regression]") {
-  // Large enough that both the contact finding and the slab sweeps run on two threads (at least
-  // 256 awake spheres and 1,024 contacts in a step).
+  // Large enough that the contact finding, the slab sweeps and the end-of-pour projection run on
+  // two threads (at least 256 awake spheres and 1,024 contacts in a step; the end-of-pour
+  // projection has thousands of contacts, three per sphere or more, and runs hundreds of sweeps).
   const Scene s = small_scene(0.05, 1, 0, 0.0, poly(), 1500, 7);
   const RigidResult one = rigid_pack(s, draw_radii(s), 1), two = rigid_pack(s, draw_radii(s), 2);
   REQUIRE(two.stats.threads_used == 2);
+  REQUIRE(two.stats.final_projection_sweeps > 100);
   REQUIRE(one.packing.size() == two.packing.size());
   CHECK(one.packing.centres == two.packing.centres);
 }
