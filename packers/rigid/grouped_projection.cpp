@@ -20,9 +20,7 @@ std::int64_t GroupedProjection::sweep(std::int32_t begin, std::int32_t end, cons
     Vec3 n;
     const double push = pair_push(a.x, a.r, b.x, b.r, tolerance_rel, n);
     if (push == 0) continue;
-    const double w = a.inv_mass + b.inv_mass;
-    a.x += (a.inv_mass / w) * push * n;
-    b.x -= (b.inv_mass / w) * push * n;
+    part_pair(a.x, a.inv_mass, b.x, b.inv_mass, push, n);
     ++pushes;
   }
   return pushes;

@@ -25,6 +25,14 @@ inline double pair_push(const Vec3& xa, double ra, const Vec3& xb, double rb, do
   return overlap + 0.5 * clearance;
 }
 
+// Parts a pair by `push` along n (from b to a), each sphere moving by its share of the inverse
+// masses (an obstacle, inverse mass 0, stays where it is).
+inline void part_pair(Vec3& xa, double inv_mass_a, Vec3& xb, double inv_mass_b, double push, const Vec3& n) {
+  const double w = inv_mass_a + inv_mass_b;
+  xa += (inv_mass_a / w) * push * n;
+  xb -= (inv_mass_b / w) * push * n;
+}
+
 // Moves a sphere off a wall it overlaps by more than tolerance_rel x its radius, to a gap of half
 // that; returns whether it moved.
 inline bool push_off_wall(const Wall& wall, Vec3& x, double r, double tolerance_rel) {

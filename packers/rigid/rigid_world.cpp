@@ -496,15 +496,12 @@ bool World::project_sweep(double tolerance_rel) {
   bool moved = false;
   for (const Contact& c : contacts_) {
     const int a = c.a;
-    const double wa = inv_mass_[a];
     if (c.b >= 0) {
       const int b = c.b;
-      const double wb = contact_inverse_mass(b);
       Vec3 n;
       const double push = pair_push(x_[a], r_[a], x_[b], r_[b], tolerance_rel, n);
       if (push == 0) continue;
-      x_[a] += (wa / (wa + wb)) * push * n;
-      x_[b] -= (wb / (wa + wb)) * push * n;
+      part_pair(x_[a], inv_mass_[a], x_[b], contact_inverse_mass(b), push, n);
     } else if (!push_off_wall(walls_.walls[-1 - c.b], x_[a], r_[a], tolerance_rel)) {
       continue;
     }
