@@ -272,7 +272,7 @@ void World::wake_touched() {
 // varies (the rain scans the grid, a listed sphere walks its list), so there are several blocks per
 // thread, handed out as threads come free.
 template <class T, class F>
-void World::for_awake_in_parallel(F&& f, std::vector<T>& out) const {
+void World::for_awake_in_parallel(F&& f, std::vector<T>& out) {
   const int n = static_cast<int>(awake_ids_.size());
   const int threads = n >= 256 ? std::max(1, settings_.threads) : 1;
   if (threads == 1) {
@@ -280,13 +280,18 @@ void World::for_awake_in_parallel(F&& f, std::vector<T>& out) const {
     return;
   }
   const int blocks = 8 * threads;
-  // Each block fills its own vector (apart from the others: their headers share cache lines).
-  std::vector<std::vector<T>> parts(blocks);
+  // The blocks' vectors are kept between steps, so that a step does not grow them again from
+  // nothing (5 % of a 10^6-sphere pour). A block fills a local vector that has taken over the
+  // kept one's storage: the kept vectors' headers share cache lines.
+  std::vector<std::vector<T>>& parts = block_outputs(static_cast<T*>(nullptr));
+  parts.resize(blocks);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int k = 0; k < blocks; ++k) {
     std::vector<T> part;
+    part.swap(parts[k]);
+    part.clear();
     for (int j = n * k / blocks; j < n * (k + 1) / blocks; ++j) f(awake_ids_[j], part);
-    parts[k] = std::move(part);
+    parts[k].swap(part);
   }
   for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
 }

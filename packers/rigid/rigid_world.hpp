@@ -180,7 +180,7 @@ class World {
   template <class F>
   void for_each_candidate(std::int32_t a, double reach, F&& f) const;
   template <class T, class F>
-  void for_awake_in_parallel(F&& f, std::vector<T>& out) const;
+  void for_awake_in_parallel(F&& f, std::vector<T>& out);
   // Largest centre distance at which an awake sphere of radius r and speed v can touch anything
   // within the step (v_max: fastest awake sphere).
   double reach(double r, double v, double v_max) const;
@@ -227,6 +227,11 @@ class World {
     std::vector<int> key;                     // per contact: group and rank in its sphere's run
     std::vector<std::int32_t> key_start;      // first row of each key
   } scratch_;
+  // for_awake_in_parallel's per-block outputs, one set per output type, kept between steps.
+  std::vector<std::vector<Contact>> contact_blocks_;
+  std::vector<std::vector<std::int32_t>> id_blocks_;
+  std::vector<std::vector<Contact>>& block_outputs(Contact*) { return contact_blocks_; }
+  std::vector<std::vector<std::int32_t>>& block_outputs(std::int32_t*) { return id_blocks_; }
   GroupedProjection final_projection_;  // its working copy, kept between rounds
   std::vector<char> supported_;
   WorldCounters counters_;
