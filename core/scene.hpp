@@ -125,7 +125,7 @@ struct RigidParameters {
   double sweep_tolerance = 1e-2; // sweeps stop when no impulse changes by more than this x m g dt
   bool sleeping = true;          // spheres at rest become obstacles until touched
   double sleep_speed = 0.0;      // [m/s]; 0 = 0.01 x sqrt(g d_min)
-  double sleep_time = 0.0;       // [s]; 0 = 2 x sqrt(d_max / g)
+  double sleep_time = 0.0;       // [s]; 0 = sqrt(d_max / g)
   double wake_speed = 0.0;       // [m/s]; 0 = 10 x sleep_speed
   double max_time = 3.0;         // [s] physical time limit
   // Spheres awake for more than ten sleep times (rattlers, rollers) do not hold up the end of the

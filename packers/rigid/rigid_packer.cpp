@@ -52,7 +52,9 @@ rigid::WorldSettings world_settings(const Scene& scene, double r_min, double r_m
   w.sleeping = prm.sleeping;
   // Speed scale of a sphere rolling off a seat: sqrt(g d).
   w.sleep_speed = prm.sleep_speed > 0 ? prm.sleep_speed : 0.01 * std::sqrt(g * 2 * r_min);
-  w.sleep_time = prm.sleep_time > 0 ? prm.sleep_time : 2 * std::sqrt(2 * r_max / g);
+  // The time to fall half the largest diameter from rest, sqrt(d_max / g). Twice that took 1.2
+  // times as long for a bed 0.0003 denser on average (bench/README.md "rigid").
+  w.sleep_time = prm.sleep_time > 0 ? prm.sleep_time : std::sqrt(2 * r_max / g);
   w.wake_speed = prm.wake_speed > 0 ? prm.wake_speed : 10 * w.sleep_speed;
   if (prm.sleeping && (prm.sleep_speed == 0 || prm.sleep_time == 0 || prm.wake_speed == 0))
     st.warnings.push_back("assumed: rigid sleeping below " + fmt(w.sleep_speed) + " m/s for " + fmt(w.sleep_time) +
