@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <ctime>
 #include <cstdio>
+#include <limits>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -49,7 +50,9 @@ Scene bench_scene(int count, double dt, double physical_time, double skin, std::
   scene.dem.insertion_z_max = 0.2 * count / 3500.0;
   scene.dem.max_time = physical_time;
   scene.dem.skin = skin;
-  scene.dem.settle_kinetic_energy = 0;  // run the full physical time: same work as the LIGGGHTS run
+  // Run the full physical time, the same work as the LIGGGHTS run: a threshold no pour goes below
+  // (0 itself is refused since the scene checks made it a positive key).
+  scene.dem.settle_kinetic_energy = std::numeric_limits<double>::denorm_min();
   return scene;
 }
 
