@@ -106,10 +106,9 @@ void collect(rigid::World& world, RigidResult& result) {
                           " of the radius (above " + fmt(kFinalOverlapRel) + ")");
   result.packing.centres.resize(3, n);
   result.packing.radii.resize(n);
-  for (int k = 0; k < n; ++k) {  // in the order of insertion
-    const int i = world.index_of_serial(k);
-    result.packing.centres.col(k) = world.position(i);
-    result.packing.radii[k] = world.radius(i);
+  for (int i = 0; i < n; ++i) {
+    result.packing.centres.col(i) = world.position(i);
+    result.packing.radii[i] = world.radius(i);
   }
 }
 
@@ -146,10 +145,8 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
       centres.col(i) = world.position(i);
       placed_radii[i] = world.radius(i);
     }
-    const std::vector<Vec3> placed = pour::place_spheres(walls, centres, placed_radii, n, radii, next, count, slab, rng, kAttempts);
-    const std::vector<double> placed_sizes(radii.begin() + next, radii.begin() + next + placed.size());
-    world.add_batch(placed, Vec3(0, 0, -pour.initial_velocity), placed_sizes, scene.particle_material.density);
-    next += placed.size();
+    for (const Vec3& c : pour::place_spheres(walls, centres, placed_radii, n, radii, next, count, slab, rng, kAttempts))
+      world.add(c, Vec3(0, 0, -pour.initial_velocity), radii[next++], scene.particle_material.density);
   };
 
   const double batch_time = pour::rain_batch_time(pour, slab);

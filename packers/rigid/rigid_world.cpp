@@ -5,7 +5,6 @@
 #include <cmath>
 #include <numeric>
 
-#include "geometry/point_bins.hpp"
 #include "geometry/wall.hpp"
 #include "packers/rigid/overlap_push.hpp"
 
@@ -64,8 +63,6 @@ World::World(WallSet walls, const WorldSettings& settings) : walls_(std::move(wa
 int World::add(const Vec3& x, const Vec3& v, double radius, double density) {
   const double mass = density * 4.0 / 3.0 * M_PI * radius * radius * radius;
   const int i = size();
-  serial_.push_back(i);
-  by_serial_.push_back(i);
   x_.push_back(x);
   v_.push_back(v);
   w_.push_back(Vec3::Zero());
@@ -88,18 +85,6 @@ int World::add(const Vec3& x, const Vec3& v, double radius, double density) {
   const double weight_impulse = mass * settings_.gravity.norm() * settings_.dt;
   min_weight_impulse_ = min_weight_impulse_ > 0 ? std::min(min_weight_impulse_, weight_impulse) : weight_impulse;
   return i;
-}
-
-void World::add_batch(const std::vector<Vec3>& x, const Vec3& v, const std::vector<double>& radius, double density) {
-  const int first = size(), count = static_cast<int>(x.size());
-  Eigen::Matrix3Xd centres(3, count);
-  for (int k = 0; k < count; ++k) centres.col(k) = x[k];
-  const double largest = count > 0 ? *std::max_element(radius.begin(), radius.end()) : 0.0;
-  for (const std::int32_t k : cell_order(centres, count, 2 * largest)) serial_[add(x[k], v, radius[k], density)] = first + k;
-  for (int i = first; i < size(); ++i) by_serial_[serial_[i]] = i;
-  // The batch's serial numbers follow every earlier one: sorting the batch's part keeps the awake
-  // list in serial order.
-  std::sort(awake_ids_.end() - count, awake_ids_.end(), [&](std::int32_t i, std::int32_t j) { return before(i, j); });
 }
 
 // Flags and counters only; the awake list is updated by the callers, in bulk.
@@ -143,7 +128,7 @@ void World::refresh_bins() {
   if (r_max_ != bins_r_max_ || changed > resting_count_ / 10 + 256) {
     std::vector<std::int32_t> resting;
     Vec3 lo = x_.empty() ? Vec3::Zero() : x_[0], hi = lo;
-    for (const std::int32_t i : by_serial_) {
+    for (int i = 0; i < size(); ++i) {
       lo = lo.cwiseMin(x_[i]);
       hi = hi.cwiseMax(x_[i]);
       in_resting_[i] = awake_[i] ? 0 : 1;
@@ -278,7 +263,7 @@ void World::wake_touched() {
       set_awake(j, true);
       awake_ids_.push_back(j);
     }
-  std::sort(awake_ids_.begin(), awake_ids_.end(), [&](std::int32_t i, std::int32_t j) { return before(i, j); });
+  std::sort(awake_ids_.begin(), awake_ids_.end());
   rebuild_moving();
 }
 
@@ -340,7 +325,7 @@ void World::find_contacts() {
     const double speed_a = v_[a].norm();
     const std::size_t first = out.size();
     for_each_candidate(a, reach(r_[a], speed_a, v_max_), [&](std::int32_t b, double dist2) {
-      if (b == a || (awake_[b] && before(b, a))) return;
+      if (b == a || (awake_[b] && b < a)) return;
       const double speed_b = awake_[b] ? v_[b].norm() : 0.0;
       const double dist = std::sqrt(dist2);
       const double gap = dist - r_[a] - r_[b];
@@ -349,10 +334,10 @@ void World::find_contacts() {
       const Vec3 n = dist > 0 ? Vec3((x_[a] - x_[b]) / dist) : Vec3(0, 0, 1);
       out.push_back(make_contact(a, b, n, gap, settings_.friction_pp, settings_.restitution_pp));
     });
-    // Sleeping partners (the support) first, then awake ones, each by serial number: the same
+    // Sleeping partners (the support) first, then awake ones, each in order of index: the same
     // whether they came from a list or the grid.
     std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), [&](const Contact& p, const Contact& q) {
-      return awake_[p.b] != awake_[q.b] ? awake_[p.b] < awake_[q.b] : before(p.b, q.b);
+      return awake_[p.b] != awake_[q.b] ? awake_[p.b] < awake_[q.b] : p.b < q.b;
     });
     const double wall_reach = r_[a] + speed_a * dt + kSlopRel * r_[a];
     for (std::size_t k = 0; k < walls_.walls.size(); ++k) {
@@ -376,12 +361,12 @@ Vec3 World::sphere_contact_velocity(const Contact& c) const {
 }
 
 // The previous step's impulses of the same (a, b) contact; both lists are grouped by a in
-// serial order, so one merge walk finds them. Impacts start cold (their impulse does not repeat).
+// ascending order, so one merge walk finds them. Impacts start cold (their impulse does not repeat).
 // The solver applies these starting impulses.
 void World::warm_start() {
   std::size_t k = 0;
   for (Contact& c : contacts_) {
-    while (k < prev_.size() && before(prev_[k].a, c.a)) ++k;
+    while (k < prev_.size() && prev_[k].a < c.a) ++k;
     if (c.impact) continue;
     for (std::size_t j = k; j < prev_.size() && prev_[j].a == c.a; ++j) {
       const Contact& p = prev_[j];
@@ -697,7 +682,8 @@ double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
   constexpr int kRounds = 5;
   for (int i = 0; i < size(); ++i) set_awake(i, true);
   lists_on_ = false;
-  awake_ids_ = by_serial_;
+  awake_ids_.resize(size());
+  std::iota(awake_ids_.begin(), awake_ids_.end(), 0);
   double worst = 0.0;
   for (int round = 0; round < 2 * kRounds; ++round) {
     std::vector<Vec3> saved_v = v_;
@@ -716,7 +702,7 @@ double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
 
 double World::kinetic_energy() const {
   double e = 0.0;
-  for (const std::int32_t i : by_serial_) {
+  for (int i = 0; i < size(); ++i) {
     const double m = 1.0 / inv_mass_[i];
     e += 0.5 * m * v_[i].squaredNorm() + 0.5 * 0.4 * m * r_[i] * r_[i] * w_[i].squaredNorm();
   }

@@ -82,14 +82,8 @@ class World {
  public:
   World(WallSet walls, const WorldSettings& settings);
 
-  // Adds an awake sphere (no spin); returns its index. Its serial number is the count of spheres
-  // added before it.
+  // Adds an awake sphere (no spin); returns its index.
   int add(const Vec3& x, const Vec3& v, double radius, double density);
-  // Adds spheres x[k] with radius[k], all with velocity v: serial numbers in the order given, but
-  // stored (indexed) in cell order, so that spheres that touch lie near each other in memory.
-  void add_batch(const std::vector<Vec3>& x, const Vec3& v, const std::vector<double>& radius, double density);
-  // The index of the sphere with serial number k (0 .. size() - 1).
-  int index_of_serial(int k) const { return by_serial_[k]; }
 
   void step();
 
@@ -197,12 +191,7 @@ class World {
   std::vector<Vec3> v_, w_;
   std::vector<double> r_, inv_mass_;  // inv_mass_ of the sphere itself, asleep or not
   std::vector<char> awake_;
-  // Every order the step depends on (the awake list, which sphere of a pair owns the contact, the
-  // order of a sphere's contacts, the bins' cell lists) goes by serial number, not by index, so the
-  // packing does not depend on where a sphere is stored.
-  std::vector<std::int32_t> serial_, by_serial_;  // index -> serial, serial -> index
-  bool before(std::int32_t i, std::int32_t j) const { return serial_[i] < serial_[j]; }
-  std::vector<std::int32_t> awake_ids_;  // by serial
+  std::vector<std::int32_t> awake_ids_;  // ascending
   std::vector<double> still_time_;
   std::vector<double> awake_since_;  // time each awake sphere was added or last woken
   std::vector<Vec3> anchor_;  // where each awake sphere's current still window began
@@ -222,7 +211,7 @@ class World {
   bool lists_on_ = false;  // this step's contacts come from the lists
   std::vector<std::int32_t> outside_ids_;
 
-  std::vector<Contact> contacts_;  // grouped by a, by serial
+  std::vector<Contact> contacts_;  // grouped by a, ascending
   std::vector<Contact> prev_;  // last step's contacts, for warm starting
   // The sweeps run in the solver on a copy: the awake spheres slab by slab, in cell order within a
   // slab (neighbours near in memory), and the contacts by sweep group (see load_solver).

@@ -1,7 +1,5 @@
-// Two ways to the same pour, bit for bit. The rigid world's neighbour lists are a faster way to the
-// same contacts: a pour with them must be the pour without them (which scans the cell grid for every
-// sphere every step). And a batch stored in cell order (add_batch) must pour as the same spheres
-// stored in the order they came (add): every order the step depends on goes by serial number.
+// The rigid world's neighbour lists are a faster way to the same contacts: a pour with them must be
+// bit for bit the pour without them (which scans the cell grid for every sphere every step).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -19,13 +17,11 @@ namespace {
 // A 40 mm cylinder with a tube and four plates (thick, with ends), rained into in layers of
 // polydisperse spheres: fast spheres that scan, a bed that walks its lists, sleepers and wakes.
 struct Pour {
-  std::vector<Vec3> x;  // by serial number
+  std::vector<Vec3> x;
   std::int64_t list_builds = 0, wakes = 0, sleeps = 0;
-  int stored_elsewhere = 0;  // spheres whose index is not their serial number
-  double final_overlap_rel = 0.0;
 };
 
-Pour pour(bool lists, bool batches) {
+Pour pour(bool lists) {
   WallSet walls;
   walls.radius = 0.02;
   walls.height = 0.1;
@@ -46,32 +42,19 @@ Pour pour(bool lists, bool batches) {
   for (int step = 0; step < 2500; ++step) {
     if (step % 60 == 0 && step < 1200) {
       // A layer of about 60 spheres on a jittered square lattice at 50 mm, falling at 0.5 m/s.
-      std::vector<Vec3> layer;
-      std::vector<double> sizes;
       for (double px = -0.018; px <= 0.018; px += 0.0045)
         for (double py = -0.018; py <= 0.018; py += 0.0045) {
           const double r = 1.25e-3 + 0.5e-3 * unit(rng);
           const Vec3 c(px + 0.4e-3 * unit(rng), py + 0.4e-3 * unit(rng), 0.05 + 1e-3 * unit(rng));
           if (std::hypot(c.x(), c.y()) + r < 0.0195 && std::abs(std::hypot(c.x(), c.y()) - 0.01) > r + 0.001 &&
-              std::abs(c.x()) > r + 0.001 && std::abs(c.y()) > r + 0.001) {
-            layer.push_back(c);
-            sizes.push_back(r);
-          }
+              std::abs(c.x()) > r + 0.001 && std::abs(c.y()) > r + 0.001)
+            world.add(c, Vec3(0, 0, -0.5), r, 2500.0);
         }
-      if (batches) {
-        world.add_batch(layer, Vec3(0, 0, -0.5), sizes, 2500.0);
-      } else {
-        for (std::size_t k = 0; k < layer.size(); ++k) world.add(layer[k], Vec3(0, 0, -0.5), sizes[k], 2500.0);
-      }
     }
     world.step();
   }
   Pour p;
-  p.final_overlap_rel = world.remove_overlaps(1e-9, 2000);
-  for (int k = 0; k < world.size(); ++k) {
-    p.x.push_back(world.position(world.index_of_serial(k)));
-    p.stored_elsewhere += world.index_of_serial(k) != k;
-  }
+  for (int i = 0; i < world.size(); ++i) p.x.push_back(world.position(i));
   p.list_builds = world.counters().list_builds;
   p.wakes = world.counters().wakes;
   p.sleeps = world.counters().sleeps;
@@ -81,7 +64,7 @@ Pour pour(bool lists, bool batches) {
 }  // namespace
 
 TEST_CASE("rigid: a pour with neighbour lists is the pour without them, bit for bit", "[regression]") {
-  const Pour plain = pour(false, false), listed = pour(true, false);
+  const Pour plain = pour(false), listed = pour(true);
   INFO(listed.x.size() << " spheres, " << listed.list_builds << " list builds, " << listed.sleeps << " sleeps, "
                        << listed.wakes << " wakes");
   CHECK(plain.list_builds == 0);
@@ -93,19 +76,5 @@ TEST_CASE("rigid: a pour with neighbour lists is the pour without them, bit for 
   REQUIRE(listed.x.size() > 400);
   std::size_t differ = 0;
   for (std::size_t i = 0; i < plain.x.size(); ++i) differ += plain.x[i] != listed.x[i];
-  CHECK(differ == 0);
-}
-
-TEST_CASE("rigid: a pour whose batches are stored in cell order is the pour stored as they came, bit for bit",
-          "[regression]") {
-  const Pour as_they_came = pour(true, false), cell_ordered = pour(true, true);
-  INFO(cell_ordered.x.size() << " spheres, " << cell_ordered.stored_elsewhere << " stored away from their serial number");
-  CHECK(as_they_came.stored_elsewhere == 0);
-  // The layers' lattice runs in x fastest, the cells in x fastest too but by cell: most spheres move.
-  CHECK(cell_ordered.stored_elsewhere > static_cast<int>(cell_ordered.x.size()) / 2);
-  CHECK(cell_ordered.final_overlap_rel <= 1e-9);
-  REQUIRE(as_they_came.x.size() == cell_ordered.x.size());
-  std::size_t differ = 0;
-  for (std::size_t k = 0; k < as_they_came.x.size(); ++k) differ += as_they_came.x[k] != cell_ordered.x[k];
   CHECK(differ == 0);
 }
