@@ -15,7 +15,8 @@ for round in $(seq 1 "$rounds"); do
     bin=$base
     [ "$side" = new ] && bin=$new
     rm -rf "$out/$side"
-    "$bin" "$@" --out "$out/$side" > "$out/$side.log" 2>&1
+    # A pour cut short on purpose (rigid.max_time) exits 4 with its report written: time it all the same.
+    "$bin" "$@" --out "$out/$side" > "$out/$side.log" 2>&1 || [ -f "$out/$side/report.json" ]
     python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['timing']['pack_s'])" \
       "$out/$side/report.json" >> "$out/$side.times"
   done
