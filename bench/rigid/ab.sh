@@ -10,6 +10,7 @@ set -euo pipefail
 base=$1 new=$2 rounds=$3 out=$4
 shift 4
 mkdir -p "$out"
+rm -f "$out/base.times" "$out/new.times"  # times of an earlier run in the same folder would mix in
 for round in $(seq 1 "$rounds"); do
   for side in base new; do
     bin=$base
