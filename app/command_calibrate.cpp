@@ -1,10 +1,13 @@
 // `packbed calibrate`: the paper's calibration — pours of one scene (dem, as the paper, or rigid),
 // varying one parameter until the bulk porosity hits a target.
 // Parse -> load scene -> root search (app/calibration.hpp) -> print.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/calibration.hpp"
 #include "app/commands.hpp"
@@ -79,6 +82,7 @@ void run_calibrate(const CalibrateOptions& o) {
   std::fflush(stdout);
   int run_number = 0;
   std::vector<double> stds, times;
+  std::vector<std::string> incomplete;  // per run: why its pour did not finish, or empty
   auto response = [&](double friction) {
     Scene scene = base;
     scene.particle_particle.friction = friction;
@@ -88,6 +92,12 @@ void run_calibrate(const CalibrateOptions& o) {
     if (!run.analysis_error.empty())  // no porosity to calibrate on: stop rather than use a made-up one
       throw RunFailure(o.method + " run at friction " + std::to_string(friction) + ": " + run.analysis_error,
                        kExitAnalysisFailed);
+    // A pour that did not settle (or insert every sphere) still has a porosity, and it is used; but
+    // the user is told, here and in calibrate.json, rather than given a fit that hides it.
+    if (!run.pour_error.empty())
+      std::fprintf(stderr, "packbed: warning: %s run at friction %g: pour incomplete: %s\n", o.method.c_str(), friction,
+                   run.pour_error.c_str());
+    incomplete.push_back(run.pour_error);
     stds.push_back(run.analysis.bulk_std);
     times.push_back(run.pack_s);
     return run.analysis.bulk_mean;
@@ -104,11 +114,17 @@ void run_calibrate(const CalibrateOptions& o) {
   else
     std::printf("not converged after %zu runs: closest friction %.5f -> porosity %.5f (target %.4f ± %.4f)\n",
                 result.steps.size(), result.value, result.response, o.target, o.tolerance);
+  const auto unfinished = std::count_if(incomplete.begin(), incomplete.end(), [](const std::string& e) { return !e.empty(); });
+  if (unfinished > 0)
+    std::printf("%td of the %zu pours did not finish (see the warnings): their porosities are from unsettled beds\n",
+                unfinished, incomplete.size());
   if (!o.out.empty()) {
     nlohmann::json steps = nlohmann::json::array();
-    for (std::size_t k = 0; k < result.steps.size(); ++k)
+    for (std::size_t k = 0; k < result.steps.size(); ++k) {
       steps.push_back({{"friction", result.steps[k].value}, {"porosity", result.steps[k].response},
                        {"porosity_std", stds[k]}, {"pack_s", times[k]}});
+      if (!incomplete[k].empty()) steps.back()["pour_incomplete"] = incomplete[k];
+    }
     OutputDir out(o.out, "calibrate");
     out.file("calibrate.json") << nlohmann::json{{"parameter", "particle_particle.friction"},
                                                  {"method", o.method},

@@ -168,3 +168,23 @@ TEST_CASE("packbed calibrate --method rigid: the rows are rigid pours at those f
   CHECK(drop.err.find("--method") != std::string::npos);
   CHECK(drop.err.find("does not model friction") != std::string::npos);
 }
+
+TEST_CASE("packbed calibrate: a pour that does not finish is said, per run, not used silently", "[regression]") {
+  // 700 spheres settle at about 0.73 s of pour: cut at 0.6 s, every pour is inserted but unsettled.
+  const std::string scene =
+      packbed::testing::tiny_scene_file("calibrate_unsettled", "[inserts]\ncount = 1\n[rigid]\nmax_time = 0.6\n");
+  const auto r = run_packbed("calibrate --scene '" + scene +
+                             "' --method rigid --target-porosity 0.9 --param friction --bracket 0.02,0.5 --threads 1");
+  INFO(r.out << r.err);
+  CHECK(r.code == 2);  // out of reach after the two bracket ends, as above
+  int warned = 0;
+  for (const std::string& line : packbed::testing::text_lines(r.err))
+    warned += line.find("warning: rigid run at friction") != std::string::npos &&
+              line.find("pour incomplete") != std::string::npos && line.find("did not settle") != std::string::npos;
+  CHECK(warned == 2);
+  // The same scene without the cut finishes: no warning.
+  const std::string full = packbed::testing::tiny_scene_file("calibrate_settled", "[inserts]\ncount = 1\n");
+  const auto f = run_packbed("calibrate --scene '" + full +
+                             "' --method rigid --target-porosity 0.9 --param friction --bracket 0.02,0.5 --threads 1");
+  CHECK(f.err.find("pour incomplete") == std::string::npos);
+}
