@@ -116,7 +116,7 @@ void run_calibrate(const CalibrateOptions& o) {
                 result.steps.size(), result.value, result.response, o.target, o.tolerance);
   const auto unfinished = std::count_if(incomplete.begin(), incomplete.end(), [](const std::string& e) { return !e.empty(); });
   if (unfinished > 0)
-    std::printf("%td of the %zu pours did not finish (see the warnings): their porosities are from unsettled beds\n",
+    std::printf("%td of the %zu pours did not finish (see the warnings); their porosities were used as they are\n",
                 unfinished, incomplete.size());
   if (!o.out.empty()) {
     nlohmann::json steps = nlohmann::json::array();
