@@ -80,9 +80,12 @@ void run_calibrate(const CalibrateOptions& o) {
               base.name.c_str(), static_cast<unsigned long long>(base.seed), o.target, o.tolerance, o.method.c_str());
   std::printf("%4s  %10s  %10s  %10s  %8s\n", "run", "friction", "porosity", "std", "pack [s]");
   std::fflush(stdout);
-  int run_number = 0;
-  std::vector<double> stds, times;
-  std::vector<std::string> incomplete;  // per run: why its pour did not finish, or empty
+  // What each pour gave beside its porosity, in the order of the search's steps.
+  struct Pour {
+    double porosity_std, pack_s;
+    std::string incomplete;  // why the pour did not finish, or empty
+  };
+  std::vector<Pour> pours;
   auto response = [&](double friction) {
     Scene scene = base;
     scene.particle_particle.friction = friction;
@@ -97,14 +100,12 @@ void run_calibrate(const CalibrateOptions& o) {
     if (!run.pour_error.empty())
       std::fprintf(stderr, "packbed: warning: %s run at friction %g: pour incomplete: %s\n", o.method.c_str(), friction,
                    run.pour_error.c_str());
-    incomplete.push_back(run.pour_error);
-    stds.push_back(run.analysis.bulk_std);
-    times.push_back(run.pack_s);
+    pours.push_back({run.analysis.bulk_std, run.pack_s, run.pour_error});
     return run.analysis.bulk_mean;
   };
   auto on_step = [&](const CalibrationStep& s) {
-    ++run_number;
-    std::printf("%4d  %10.5f  %10.5f  %10.5f  %8.2f\n", run_number, s.value, s.response, stds.back(), times.back());
+    std::printf("%4zu  %10.5f  %10.5f  %10.5f  %8.2f\n", pours.size(), s.value, s.response, pours.back().porosity_std,
+                pours.back().pack_s);
     std::fflush(stdout);
   };
   const CalibrationResult result = calibrate(response, search, on_step);
@@ -114,16 +115,16 @@ void run_calibrate(const CalibrateOptions& o) {
   else
     std::printf("not converged after %zu runs: closest friction %.5f -> porosity %.5f (target %.4f ± %.4f)\n",
                 result.steps.size(), result.value, result.response, o.target, o.tolerance);
-  const auto unfinished = std::count_if(incomplete.begin(), incomplete.end(), [](const std::string& e) { return !e.empty(); });
+  const auto unfinished = std::count_if(pours.begin(), pours.end(), [](const Pour& p) { return !p.incomplete.empty(); });
   if (unfinished > 0)
     std::printf("%td of the %zu pours did not finish (see the warnings); their porosities were used as they are\n",
-                unfinished, incomplete.size());
+                unfinished, pours.size());
   if (!o.out.empty()) {
     nlohmann::json steps = nlohmann::json::array();
     for (std::size_t k = 0; k < result.steps.size(); ++k) {
       steps.push_back({{"friction", result.steps[k].value}, {"porosity", result.steps[k].response},
-                       {"porosity_std", stds[k]}, {"pack_s", times[k]}});
-      if (!incomplete[k].empty()) steps.back()["pour_incomplete"] = incomplete[k];
+                       {"porosity_std", pours[k].porosity_std}, {"pack_s", pours[k].pack_s}});
+      if (!pours[k].incomplete.empty()) steps.back()["pour_incomplete"] = pours[k].incomplete;
     }
     OutputDir out(o.out, "calibrate");
     out.file("calibrate.json") << nlohmann::json{{"parameter", "particle_particle.friction"},

@@ -182,6 +182,20 @@ TEST_CASE("packbed calibrate: a pour that does not finish is said, per run, not 
     warned += line.find("warning: rigid run at friction") != std::string::npos &&
               line.find("pour incomplete") != std::string::npos && line.find("did not settle") != std::string::npos;
   CHECK(warned == 2);
+  // A search that ends (a tolerance every pour meets) writes calibrate.json: each row says its pour
+  // did not finish, and so does the summary.
+  const fs::path out = scratch_dir() / "calibrate_unsettled_out";
+  fs::remove_all(out);
+  const auto c = run_packbed("calibrate --scene '" + scene +
+                             "' --method rigid --target-porosity 0.5 --tolerance 0.4 --param friction --bracket 0.02,0.5"
+                             " --threads 1 --out '" + out.string() + "'");
+  INFO(c.out << c.err);
+  REQUIRE(c.code == 0);
+  const auto report = nlohmann::json::parse(packbed::testing::slurp(out / "calibrate.json"));
+  REQUIRE(!report["runs"].empty());
+  for (const auto& row : report["runs"]) CHECK(row.value("pour_incomplete", "").find("did not settle") != std::string::npos);
+  CHECK(c.out.find(std::to_string(report["runs"].size()) + " of the " + std::to_string(report["runs"].size()) +
+                   " pours did not finish") != std::string::npos);
   // The same scene without the cut finishes: no warning.
   const std::string full = packbed::testing::tiny_scene_file("calibrate_settled", "[inserts]\ncount = 1\n");
   const auto f = run_packbed("calibrate --scene '" + full +
