@@ -19,7 +19,8 @@ declare -A design=(
   [b3mu05]="--inserts 3 --friction 0.5" [b3mu001]="--inserts 3 --friction 0.01")
 for name in b0 b3 b6 g3x8 a3 a4 a5 b3mu05 b3mu001; do
   for seed in ${seeds//,/ }; do
-    echo "$name $seed ${design[$name]} $*"
+    # No blank at the end of a line: xargs -L would join it to the next.
+    echo "$name $seed ${design[$name]}${*:+ $*}"
   done
 done | xargs -P 2 -L 1 bash -c 'name=$0 seed=$1; shift; rm -rf "'"$out"'/${name}_s$seed";
   "'"$bin"'" --method rigid --scene "'"$scene"'" "$@" --seed "$seed" --threads 1 \
