@@ -158,7 +158,9 @@ TEST_CASE("rigid: friction matters: a nearly frictionless pour packs denser than
   auto solid_height = [](const Scene& s) {
     const RigidResult r = pour(s);
     // Mean height of the lowest 80 % of spheres: a denser bed is lower.
-    std::vector<double> z(r.packing.centres.row(2).data(), r.packing.centres.row(2).data() + r.packing.size());
+    // (A row of the column-major centres is strided: copied element by element, not from data().)
+    std::vector<double> z(r.packing.size());
+    for (std::size_t i = 0; i < z.size(); ++i) z[i] = r.packing.centres(2, static_cast<Eigen::Index>(i));
     std::sort(z.begin(), z.end());
     double sum = 0.0;
     const std::size_t n = z.size() * 8 / 10;
@@ -175,6 +177,7 @@ TEST_CASE("rigid: friction matters: a nearly frictionless pour packs denser than
     smooth_sum += solid_height(smooth);
     rough_sum += solid_height(rough);
   }
+  INFO("mean height of the lowest 80 %, summed over 3 seeds: smooth " << smooth_sum << " m, rough " << rough_sum << " m");
   CHECK(smooth_sum < rough_sum);
 }
 
