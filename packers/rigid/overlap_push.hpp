@@ -1,7 +1,7 @@
 #pragma once
 // The overlap projection's push, owned here once: how far a pair of spheres, or a sphere and a
-// wall, is pushed apart when it overlaps by more than a tolerance. Used by the step's projection
-// and the end-of-pour one (rigid_world.cpp, grouped_projection.cpp).
+// wall, is pushed apart when it overlaps by more than a tolerance. Used by the end-of-pour
+// projection's sweeps, on the world's arrays and on threads (rigid_world.cpp, grouped_projection.cpp).
 #include <algorithm>
 
 #include "core/vec.hpp"

@@ -32,7 +32,7 @@ struct RigidStats {
   double list_walk_fraction = 0.0;      // of the awake spheres' steps, those that found contacts from a list
   std::int64_t sleeps = 0, wakes = 0;
   std::int64_t asleep_at_end = 0;       // before the final overlap removal
-  double max_overlap_rel_run = 0.0;     // largest overlap / radius left after a step, during the pour
+  double max_overlap_rel_run = 0.0;     // largest overlap / radius at the end of the pour, before the final projection
   double final_max_overlap_rel = 0.0;   // in the returned packing
   double final_kinetic_energy = 0.0;    // [J] before the final overlap removal
   // Every sphere asleep, or none awake faster than the wake speed for sleep_time, before

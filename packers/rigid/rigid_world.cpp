@@ -316,9 +316,12 @@ void World::find_contacts() {
     const bool b_falls = b >= 0 && awake_[b];
     const double approach_before = approach - (b_falls ? 0.0 : dt * settings_.gravity.dot(n));
     // An impact that closes the gap within the step bounces with -e u_n; anything slower may close
-    // the open gap but not push in.
+    // the open gap but not push in, and an overlap beyond the slop is pushed out by a fraction per
+    // step (never all at once: that speed would stay in the spheres as a bounce).
     c.impact = approach_before < -settings_.bounce_threshold && approach * dt + gap < 0;
-    c.target = c.impact ? -e * approach_before : -std::max(gap, 0.0) / dt;
+    const double slop = settings_.overlap_slop_rel * (b >= 0 ? std::min(r_[a], r_[b]) : r_[a]);
+    const double recovery = settings_.overlap_recovery * std::max(0.0, -gap - slop) / dt;
+    c.target = c.impact ? -e * approach_before : gap >= 0 ? -gap / dt : recovery;
     return c;
   };
   auto contacts_of = [&](std::int32_t a, std::vector<Contact>& out) {
@@ -516,15 +519,6 @@ bool World::project_sweep(double tolerance_rel) {
   return moved;
 }
 
-int World::project_overlaps(int sweeps, double tolerance_rel) {
-  int s = 0;
-  while (s < sweeps) {
-    ++s;
-    if (!project_sweep(tolerance_rel)) break;
-  }
-  return s;
-}
-
 // The same sweeps at the end of the pour, every sphere movable, on threads: on a copy in the solver
 // slots and the sweep groups of group_contacts (grouped_projection.hpp).
 int World::project_overlaps_in_groups(int sweeps, double tolerance_rel) {
@@ -664,7 +658,6 @@ void World::step() {
   counters_.contact_solves += static_cast<std::int64_t>(sweeps) * static_cast<std::int64_t>(contacts_.size());
   if (!converged) ++counters_.unconverged_steps;
   for (std::int32_t i : awake_ids_) x_[i] += v_[i] * dt;
-  project_overlaps(4, 1e-9);
   update_sleep();
 
   counters_.contact_steps += static_cast<std::int64_t>(contacts_.size());

@@ -9,9 +9,10 @@
 // contacts: no sphere tunnels, whatever dt); impacts faster than the bounce threshold then get the
 // Newton restitution u_n+ = -e u_n-. Contacts are swept in slabs that share no movable sphere,
 // several at once, then those across slabs.
-// Positions move with the new velocities, and any overlap left by unconverged sweeps is projected
-// away without touching the velocities. Nothing is a spring, so
-// dt is limited by how far a sphere moves per step, not by a stiffness.
+// An overlap left by sweeps that did not converge is pushed out through the same velocities: its
+// contact aims at a separating speed that closes a fraction of it per step (Baumgarte), so
+// positions move only with the velocities. Nothing is a spring, so dt is limited by how far a
+// sphere moves per step, not by a stiffness.
 //
 // Spheres that stay in place for sleep_time are put to sleep: they become immovable obstacles and cost
 // nothing until an awake sphere moving faster than wake_speed touches them, or a sphere they rest
@@ -47,6 +48,11 @@ struct WorldSettings {
   // Impacts approaching slower than this are perfectly inelastic [m/s]: a resting contact gains
   // g·dt of approach speed every step, which must not bounce.
   double bounce_threshold = 0.0;
+  // A contact overlapping by more than overlap_slop_rel x the smaller radius aims at a separating
+  // normal velocity of overlap_recovery x (overlap - slop) / dt. Moving positions without their
+  // velocities instead left deep awake beds creeping and unsettled (bench/README.md).
+  double overlap_recovery = 0.2;
+  double overlap_slop_rel = 1e-3;
   bool sleeping = true;
   // A sphere whose centre stays within sleep_speed x sleep_time of one place for sleep_time, while
   // it carries a load-bearing contact, falls asleep.
@@ -71,11 +77,10 @@ struct WorldCounters {
   std::int64_t contact_solves = 0;   // contact updates in the sweeps, summed over steps
   std::int64_t awake_sphere_steps = 0;
   std::int64_t wakes = 0, sleeps = 0;
-  std::int64_t projections = 0;      // overlap projections during the steps
+  std::int64_t projections = 0;      // pushes of the final overlap removal
   std::int64_t list_builds = 0;      // neighbour list builds
   std::int64_t final_sweeps = 0;     // sweeps of the final overlap removal, over its rounds
   std::int64_t list_walks = 0;       // awake spheres that walked their list, summed over steps
-  double max_overlap_rel = 0.0;      // largest overlap / own diameter after a step's projection
 };
 
 class World {
@@ -161,9 +166,8 @@ class World {
   // One sweep of mass-weighted pushes (overlap_push.hpp) over the contacts; returns whether it
   // moved a sphere.
   bool project_sweep(double tolerance);
-  // Sweeps until one moves nothing, or `sweeps`; returns the sweeps run.
-  int project_overlaps(int sweeps, double tolerance);
-  // The same at the end of the pour, every sphere movable, on threads (grouped_projection.hpp).
+  // Sweeps of the same pushes at the end of the pour, every sphere movable, on threads
+  // (grouped_projection.hpp), until one moves nothing or `sweeps`; returns the sweeps run.
   int project_overlaps_in_groups(int sweeps, double tolerance);
   // The final projection's sweeps for a bed project_overlaps leaves above the tolerance: the
   // contacts bottom-up, each moving only its upper sphere, then one project_sweep; returns the

@@ -1,6 +1,6 @@
 // The rigid world against cases with an exact answer: a bouncing sphere, a sphere on an incline,
 // a sphere seated on three others, an isolated collision's momentum and energy, an awake column
-// holding its weight.
+// holding its weight, an overlap pushed out without a launch.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -204,7 +204,7 @@ TEST_CASE("rigid: an awake column of 30 spheres gets the sweeps of 30 layers and
   // A column of touching spheres in a tube just wider than them, on the floor, all awake (sleeping
   // off). Exact answer: it stays at rest, every contact carrying the weight above it. Gauss–Seidel
   // carries the weight about a layer per sweep, so with the step's sweeps limited to 10 the column
-  // keeps sinking into its contacts (the projection undoing it) and its spheres keep moving.
+  // keeps sinking into its contacts (the overlap recovery pushing it back) and its spheres keep moving.
   constexpr int layers = 30;
   auto column_speed = [&](double sweeps_per_layer, int& limit) {
     WorldSettings s = settings(1e-4, 0.19, 0.5);
@@ -252,4 +252,34 @@ TEST_CASE("rigid: the final projection frees a compressed column of 60 spheres, 
   CHECK(worst <= 1e-9);
   CHECK(world.counters().final_sweeps > 5 * 50);  // the plain rounds ran out, the upward ones finished
   CHECK(world.position(layers - 1).z() == Approx(r + (layers - 1) * 2 * r).epsilon(1e-7));
+}
+
+TEST_CASE("rigid: an overlap is pushed out by a fraction per step, the sphere rising no higher than that speed allows",
+          "[physics]") {
+  // A sphere at rest, sunk 0.05 r into the floor. Exact answers: the first step lifts it by
+  // overlap_recovery x (overlap - slop), at the speed that does so; nothing pushes it faster, so it
+  // rises at most v0²/2g above the floor, and it comes back to rest on the floor within the slop
+  // (plus the g dt² a resting contact sinks in a step).
+  const double dt = 1e-4, sunk = 0.05 * r;
+  WorldSettings s = settings(dt, 0.19, 0.5);
+  s.sleeping = false;
+  World world(floor_only(), s);
+  world.add(Vec3(0, 0, r - sunk), Vec3::Zero(), r, rho);
+  const double lift = s.overlap_recovery * (sunk - s.overlap_slop_rel * r);
+  world.step();
+  CHECK(world.position(0).z() - (r - sunk) == Approx(lift).epsilon(1e-9));
+  const double v0 = lift / dt;
+  CHECK(world.velocity(0).z() == Approx(v0).epsilon(1e-9));
+  double peak = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    world.step();
+    peak = std::max(peak, world.position(0).z());
+  }
+  INFO("peak " << (peak - r) / r << " r above the floor, bound " << v0 * v0 / (2 * 9.81) / r << " r");
+  CHECK(peak > r);  // pushed out, not merely stopped
+  CHECK(peak - r <= v0 * v0 / (2 * 9.81) * (1 + 1e-6));
+  const double resting_sink = r - world.position(0).z();
+  CHECK(resting_sink >= 0);
+  CHECK(resting_sink <= s.overlap_slop_rel * r + 9.81 * dt * dt * (1 + 1e-6));
+  CHECK(world.velocity(0).norm() < 1e-6);
 }
