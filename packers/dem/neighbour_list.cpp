@@ -6,60 +6,14 @@
 #include <cmath>
 #include <numeric>
 
-#include "geometry/cell_grid.hpp"
+#include "geometry/point_bins.hpp"
 #include "geometry/wall.hpp"
 
 namespace packbed::dem {
 namespace {
 
-// Spheres binned into a box of cells at least `cutoff` wide along each axis, so every partner of a
-// sphere lies in its own or one of the 26 adjacent cells. The cell count is bounded by the number of
-// spheres: a sphere that flew far away widens the cells instead of allocating an enormous grid.
-struct Bins {
-  Eigen::Vector3d lo;
-  Eigen::Vector3d inv_size;
-  int dims[3] = {1, 1, 1};
-  std::vector<std::int32_t> start;   // cell c holds sorted[start[c] .. start[c+1])
-  std::vector<std::int32_t> sorted;  // sphere ids ordered by cell, ascending id within a cell
-  std::vector<std::int32_t> cell_of;
-
-  int axis_cell(double v, int k) const {
-    const int c = static_cast<int>((v - lo[k]) * inv_size[k]);
-    return std::clamp(c, 0, dims[k] - 1);
-  }
-
-  void build(const Eigen::Matrix3Xd& x, int n, double cutoff) {
-    Eigen::Vector3d hi;
-    if (n == 0) {
-      lo.setZero();
-      hi.setZero();
-    } else {
-      lo = x.leftCols(n).rowwise().minCoeff();
-      hi = x.leftCols(n).rowwise().maxCoeff();
-    }
-    const std::array<int, 3> count = capped_cell_counts(hi - lo, cutoff, static_cast<std::size_t>(n), false);
-    for (int k = 0; k < 3; ++k) {
-      dims[k] = count[k];
-      const double extent = hi[k] - lo[k];
-      inv_size[k] = extent > 0 ? dims[k] / extent : 0.0;
-    }
-    const int cells = dims[0] * dims[1] * dims[2];
-    start.assign(cells + 1, 0);
-    cell_of.resize(n);
-    for (int i = 0; i < n; ++i) {
-      const int c = (axis_cell(x(2, i), 2) * dims[1] + axis_cell(x(1, i), 1)) * dims[0] + axis_cell(x(0, i), 0);
-      cell_of[i] = c;
-      ++start[c + 1];
-    }
-    std::partial_sum(start.begin(), start.end(), start.begin());
-    sorted.resize(n);
-    std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-    for (int i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = i;
-  }
-};
-
 // Rows [begin, end) of the pair list into local storage.
-void pair_rows(const Bins& bins, const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, double skin,
+void pair_rows(const PointBins& bins, const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, double skin,
                int begin, int end, std::vector<std::int32_t>& counts, std::vector<std::int32_t>& partners) {
   const int dx = bins.dims[0], dy = bins.dims[1], dz = bins.dims[2];
   for (int i = begin; i < end; ++i) {
@@ -99,7 +53,7 @@ void assemble(int n, const std::vector<std::int32_t>& counts,
 void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, int n, double skin,
                      int threads, CompressedRows& out) {
   const double r_max = n > 0 ? radius.head(n).maxCoeff() : 0.0;
-  Bins bins;
+  PointBins bins;
   bins.build(x, n, 2 * r_max + skin);
   std::vector<std::int32_t> counts(n, 0);
   threads = std::max(1, std::min(threads, n / 256 + 1));
@@ -120,9 +74,7 @@ void build_pair_list(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, i
 std::vector<std::int32_t> spatial_order(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, int n,
                                         double skin) {
   const double r_max = n > 0 ? radius.head(n).maxCoeff() : 0.0;
-  Bins bins;
-  bins.build(x, n, 2 * r_max + skin);
-  return bins.sorted;
+  return cell_order(x, n, 2 * r_max + skin);
 }
 
 void incoming_pairs(const CompressedRows& pairs, CompressedRows& out) {

@@ -10,6 +10,7 @@
 #include "core/number_text.hpp"
 #include "core/rng.hpp"
 #include "core/wall_clock.hpp"
+#include "geometry/point_bins.hpp"
 #include "geometry/wall_set.hpp"
 #include "packers/pour/insertion.hpp"
 #include "packers/rigid/rigid_plan.hpp"
@@ -145,8 +146,15 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
       centres.col(i) = world.position(i);
       placed_radii[i] = world.radius(i);
     }
-    for (const Vec3& c : pour::place_spheres(walls, centres, placed_radii, n, radii, next, count, slab, rng, kAttempts))
-      world.add(c, Vec3(0, 0, -pour.initial_velocity), radii[next++], scene.particle_material.density);
+    const std::vector<Vec3> placed = pour::place_spheres(walls, centres, placed_radii, n, radii, next, count, slab, rng, kAttempts);
+    // The batch joins the world in cell order, each sphere with its own radius: a batch is placed
+    // at random across the slab, and spheres that touch should lie near each other in memory (at
+    // 10^6 spheres a batch no longer fits in cache).
+    Eigen::Matrix3Xd batch(3, placed.size());
+    for (std::size_t k = 0; k < placed.size(); ++k) batch.col(k) = placed[k];
+    for (const std::int32_t k : cell_order(batch, static_cast<int>(placed.size()), 2 * r_max))
+      world.add(placed[k], Vec3(0, 0, -pour.initial_velocity), radii[next + k], scene.particle_material.density);
+    next += placed.size();
   };
 
   const double batch_time = pour::rain_batch_time(pour, slab);
