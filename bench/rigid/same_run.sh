@@ -8,6 +8,7 @@ set -euo pipefail
 out=$1 threads=$2
 shift 2
 bin=${PACKBED:-build/packbed}
+mkdir -p "$out"
 for method in rigid dem; do
   rm -rf "$out/$method"
   "$bin" --method "$method" "$@" --threads "$threads" --out "$out/$method" > "$out/$method.log" 2>&1 || true
