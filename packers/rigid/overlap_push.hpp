@@ -25,12 +25,22 @@ inline double pair_push(const Vec3& xa, double ra, const Vec3& xb, double rb, do
   return overlap + 0.5 * clearance;
 }
 
-// Parts a pair by `push` along n (from b to a), each sphere moving by its share of the inverse
-// masses (an obstacle, inverse mass 0, stays where it is).
+// Pushes that part both spheres over-relax: a pair is parted by this multiple of its push. A bed
+// at the end of a pour rests a little compressed in every contact, and a push that only just parts
+// a pair hands the excess to the next pair in line, so it leaves the bed about a layer per sweep;
+// parting 1.8 times as far carries it further each sweep (successive over-relaxation, which does
+// not overshoot below 2 when both spheres of a pair move). On b with 3 inserts it took the final
+// projection from 4,958 to 1,358 sweeps and moved the bulk porosity by 1e-8 (bench/README.md
+// "Eighth version"). Not for a push that moves one sphere only (the final projection's upward
+// sweeps): there the excess of each push is carried into the next pair up and compounds.
+constexpr double kOverRelaxation = 1.8;
+
+// Parts a pair by kOverRelaxation x `push` along n (from b to a), each sphere moving by its share
+// of the inverse masses (an obstacle, inverse mass 0, stays where it is).
 inline void part_pair(Vec3& xa, double inv_mass_a, Vec3& xb, double inv_mass_b, double push, const Vec3& n) {
-  const double w = inv_mass_a + inv_mass_b;
-  xa += (inv_mass_a / w) * push * n;
-  xb -= (inv_mass_b / w) * push * n;
+  const double step = kOverRelaxation * push / (inv_mass_a + inv_mass_b);
+  xa += (inv_mass_a * step) * n;
+  xb -= (inv_mass_b * step) * n;
 }
 
 // Moves a sphere off a wall it overlaps by more than tolerance_rel x its radius, to a gap of half
