@@ -98,8 +98,8 @@ void run_calibrate(const CalibrateOptions& o) {
     // A pour that did not settle (or insert every sphere) still has a porosity, and it is used; but
     // the user is told, here and in calibrate.json, rather than given a fit that hides it.
     if (!run.pour_error.empty())
-      std::fprintf(stderr, "packbed: warning: %s run at friction %g: pour incomplete: %s\n", o.method.c_str(), friction,
-                   run.pour_error.c_str());
+      std::fprintf(stderr, "packbed: warning: %s run at friction %g: %s\n", o.method.c_str(), friction,
+                   pour_incomplete_text(run.pour_error).c_str());
     pours.push_back({run.analysis.bulk_std, run.pack_s, run.pour_error});
     return run.analysis.bulk_mean;
   };

@@ -105,7 +105,7 @@ void check_stl_options(const CLI::App& cmd, const ExportOptions& o) {
 PackRun bed_for_stl(const Scene& scene, const ExportOptions& o) {
   if (o.packing.empty()) {
     PackRun run = pack_and_analyse(scene, o.method, o.threads, make_progress_bar(o.method), table_analysis());
-    if (!run.pour_error.empty()) std::cerr << "packbed: warning: pour incomplete: " << run.pour_error << "\n";
+    if (!run.pour_error.empty()) std::cerr << "packbed: warning: " << pour_incomplete_text(run.pour_error) << "\n";
     if (!run.analysis_error.empty())
       throw RunFailure("analysis failed after packing: " + run.analysis_error, kExitAnalysisFailed);
     return run;

@@ -309,7 +309,7 @@ void write_run_files(OutputDir& out, const std::string& prefix, const PackRun& r
 }
 
 int report_run_errors(const PackRun& run) {
-  if (!run.pour_error.empty()) std::cerr << "packbed: error: pour incomplete: " << run.pour_error << "\n";
+  if (!run.pour_error.empty()) std::cerr << "packbed: error: " << pour_incomplete_text(run.pour_error) << "\n";
   if (!run.analysis_error.empty()) std::cerr << "packbed: error: analysis failed after packing: " << run.analysis_error << "\n";
   if (!run.analysis_error.empty()) return kExitAnalysisFailed;
   if (!run.pour_error.empty()) return kExitPourIncomplete;

@@ -33,6 +33,10 @@ struct PackRun {
   nlohmann::json ensemble;
 };
 
+// How every command words a pour that fell short (`why` is PackRun::pour_error or report.json's
+// pour_incomplete), after its own "warning:"/"error:" and context.
+inline std::string pour_incomplete_text(const std::string& why) { return "pour incomplete: " + why; }
+
 // Exit codes of a packing command (README, "Exit codes").
 inline constexpr int kExitAnalysisFailed = 3;  // packed and written, but the bed could not be analysed
 inline constexpr int kExitPourIncomplete = 4;  // packed, analysed and written, but the pour fell short

@@ -37,7 +37,7 @@ SweepRecord sweep_record(const PackRun& run, const std::string& key, const std::
   r.method = run.method;
   r.warnings = notes_for_method(run.scene.warnings, run.method);
   r.warnings.insert(r.warnings.end(), run.analysis.warnings.begin(), run.analysis.warnings.end());
-  if (!run.pour_error.empty()) r.warnings.push_back("pour incomplete: " + run.pour_error);
+  if (!run.pour_error.empty()) r.warnings.push_back(pour_incomplete_text(run.pour_error));
   r.inserts = run.scene.inserts.count;
   r.plates = run.scene.plates.count;
   r.particles = static_cast<std::int64_t>(run.packing.size());
@@ -103,7 +103,7 @@ SweepRecord sweep_record_from_report(const nlohmann::json& report, const std::st
   r.method = method;
   r.warnings = report.at("warnings").get<std::vector<std::string>>();
   if (report.contains("pour_incomplete"))
-    r.warnings.push_back("pour incomplete: " + report.at("pour_incomplete").get<std::string>());
+    r.warnings.push_back(pour_incomplete_text(report.at("pour_incomplete").get<std::string>()));
   r.scene = report.at("scene");
   r.inserts = r.scene.at("inserts").at("count").get<int>();
   r.plates = r.scene.at("plates").at("count").get<int>();
