@@ -31,8 +31,8 @@ void build_wall_list(const WallSet& walls, const Eigen::Matrix3Xd& x, const Eige
                      int n, double skin, int threads, CompressedRows& out);
 
 // Sphere slots ordered by cell of the same bins (geometry/point_bins.hpp cell_order, cells
-// 2 r_max + skin wide): order[new_slot] = old slot. Spheres close in space get close slots, so a thread's block of slots is
-// a slab of the bed and the arrays are walked nearly in memory order.
+// 2 r_max + skin wide): order[new_slot] = old slot. Spheres close in space get close slots, so a
+// thread's block of slots is a slab of the bed and the arrays are walked nearly in memory order.
 std::vector<std::int32_t> spatial_order(const Eigen::Matrix3Xd& x, const Eigen::VectorXd& radius, int n,
                                         double skin);
 

@@ -319,8 +319,9 @@ void World::find_contacts() {
     // the open gap but not push in, and an overlap beyond the slop is pushed out by a fraction per
     // step (never all at once: that speed would stay in the spheres as a bounce).
     c.impact = approach_before < -settings_.bounce_threshold && approach * dt + gap < 0;
-    const double slop = settings_.overlap_slop_rel * (b >= 0 ? std::min(r_[a], r_[b]) : r_[a]);
-    const double recovery = settings_.overlap_recovery * std::max(0.0, -gap - slop) / dt;
+    // (Not kSlopRel, which keeps a contact in the list: this is the overlap left alone.)
+    const double tolerated_overlap = settings_.overlap_slop_rel * (b >= 0 ? std::min(r_[a], r_[b]) : r_[a]);
+    const double recovery = settings_.overlap_recovery * std::max(0.0, -gap - tolerated_overlap) / dt;
     c.target = c.impact ? -e * approach_before : gap >= 0 ? -gap / dt : recovery;
     return c;
   };

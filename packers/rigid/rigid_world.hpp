@@ -169,8 +169,8 @@ class World {
   // Sweeps of the same pushes at the end of the pour, every sphere movable, on threads
   // (grouped_projection.hpp), until one moves nothing or `sweeps`; returns the sweeps run.
   int project_overlaps_in_groups(int sweeps, double tolerance);
-  // The final projection's sweeps for a bed project_overlaps leaves above the tolerance: the
-  // contacts bottom-up, each moving only its upper sphere, then one project_sweep; returns the
+  // The final projection's sweeps for a bed project_overlaps_in_groups leaves above the tolerance:
+  // the contacts bottom-up, each moving only its upper sphere, then one project_sweep; returns the
   // sweeps run.
   int project_upward(int sweeps, double tolerance);
   void update_sleep();
