@@ -8,6 +8,7 @@ namespace packbed::rigid {
 void ContactSolver::set_bodies(int count) {
   bodies_.assign(count + 1, Body{Vec3::Zero(), Vec3::Zero()});
   start_.resize(count + 1);
+  changed_in_.assign(count + 1, -1);
 }
 
 void ContactSolver::set_body(int slot, const Vec3& v, const Vec3& w) {
@@ -15,15 +16,17 @@ void ContactSolver::set_body(int slot, const Vec3& v, const Vec3& w) {
 }
 
 // The static slot is shared by sweeps running at once: it is read, never written.
-inline void ContactSolver::apply(const SolverContact& c, const Vec3& impulse) {
+inline void ContactSolver::apply(const SolverContact& c, const Vec3& impulse, int sweep) {
   const Vec3 spin = c.n.cross(impulse);
   Body& a = bodies_[c.a];
   a.v += c.inv_mass_a * impulse;
   a.w -= c.spin_a * spin;
+  changed_in_[c.a] = sweep;
   if (c.inv_mass_b > 0) {
     Body& b = bodies_[c.b];
     b.v -= c.inv_mass_b * impulse;
     b.w -= c.spin_b * spin;
+    changed_in_[c.b] = sweep;
   }
 }
 
@@ -31,10 +34,16 @@ inline void ContactSolver::apply(const SolverContact& c, const Vec3& impulse) {
 // pulling), then the tangential one that stops the slip, within mu times the normal one. A normal
 // impulse does not change the tangential velocity of sphere surfaces, so both come from one
 // evaluation of the contact velocity and are applied together.
-bool ContactSolver::sweep(std::size_t begin, std::size_t end, double tolerance2) {
+// A row that was open at its last visit, neither of whose spheres has changed since, would stay
+// open again: it is passed over (the rain in flight, whose speculative rows rarely close). A change
+// in the sweep of the visit may have come after it, so only changes in earlier sweeps count as seen.
+bool ContactSolver::sweep(std::size_t begin, std::size_t end, double tolerance2, int sweep_index) {
   bool converged = true;
   for (std::size_t k = begin; k < end; ++k) {
     SolverContact& c = contacts_[k];
+    const bool open = c.lambda_n == 0 && c.lambda_t.isZero(0);
+    if (open && changed_in_[c.a] < c.evaluated_in && changed_in_[c.b] < c.evaluated_in) continue;
+    c.evaluated_in = sweep_index;
     const Body& a = bodies_[c.a];
     const Body& b = bodies_[c.b];
     const Vec3 u = a.v - c.lever_a * a.w.cross(c.n) - b.v - c.lever_b * b.w.cross(c.n);
@@ -42,13 +51,13 @@ bool ContactSolver::sweep(std::size_t begin, std::size_t end, double tolerance2)
     const double lambda_n = std::max(0.0, c.lambda_n + c.mass_n * (c.target - un));
     // An open row that stays open (about half the rows of a pour: speculative contacts that never
     // close) has no friction to carry either: nothing to apply.
-    if (lambda_n == 0 && c.lambda_n == 0 && c.lambda_t.isZero(0)) continue;
+    if (lambda_n == 0 && open) continue;
     Vec3 lambda_t = c.lambda_t - c.mass_t * (u - un * c.n);
     const double limit = c.mu * lambda_n, norm2 = lambda_t.squaredNorm();
     if (norm2 > limit * limit) lambda_t *= limit / std::sqrt(norm2);
     const double dn = lambda_n - c.lambda_n;
     const Vec3 dt_impulse = lambda_t - c.lambda_t;
-    apply(c, dn * c.n + dt_impulse);
+    apply(c, dn * c.n + dt_impulse, sweep_index);
     c.lambda_n = lambda_n;
     c.lambda_t = lambda_t;
     if (dn * dn > tolerance2 || dt_impulse.squaredNorm() > tolerance2) converged = false;
@@ -59,8 +68,10 @@ bool ContactSolver::sweep(std::size_t begin, std::size_t end, double tolerance2)
 int ContactSolver::solve(const std::vector<std::int32_t>& group_start, int max_sweeps, double tolerance, int threads,
                          bool& all_converged) {
   start_ = bodies_;
-  for (const SolverContact& c : contacts_)
-    if (c.lambda_n > 0) apply(c, c.lambda_n * c.n + c.lambda_t);
+  for (SolverContact& c : contacts_) {
+    c.evaluated_in = -1;
+    if (c.lambda_n > 0) apply(c, c.lambda_n * c.n + c.lambda_t, 0);
+  }
   all_converged = true;
   if (contacts_.empty()) return 0;
   const int groups = static_cast<int>(group_start.size()) - 2;
@@ -74,10 +85,10 @@ int ContactSolver::solve(const std::vector<std::int32_t>& group_start, int max_s
 #pragma omp parallel num_threads(threads)
   while (!done) {
 #pragma omp for schedule(static, 1)
-    for (int g = 0; g < groups; ++g) converged[g] = sweep(group_start[g], group_start[g + 1], tolerance2);
+    for (int g = 0; g < groups; ++g) converged[g] = sweep(group_start[g], group_start[g + 1], tolerance2, sweeps + 1);
 #pragma omp single
     {
-      converged[groups] = sweep(group_start[groups], group_start[groups + 1], tolerance2);
+      converged[groups] = sweep(group_start[groups], group_start[groups + 1], tolerance2, sweeps + 1);
       ++sweeps;
       all_converged = std::all_of(converged.begin(), converged.end(), [](char c) { return c != 0; });
       done = all_converged || sweeps >= max_sweeps;

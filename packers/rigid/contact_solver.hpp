@@ -22,6 +22,7 @@ namespace packbed::rigid {
 // One contact as the sweeps see it. The normal n points from b to a; u_n < 0 approaches.
 struct SolverContact {
   std::int32_t a = 0, b = 0;  // body slots; an obstacle (wall, sleeping sphere) is the static slot
+  std::int32_t evaluated_in = -1;  // the sweep that last visited it (-1: none yet)
   Vec3 n = Vec3::Zero();
   double lever_a = 0, lever_b = 0;        // centre to contact point
   double spin_a = 0, spin_b = 0;          // spin change per unit of n × impulse: w l / (0.4 r²)
@@ -52,14 +53,15 @@ class ContactSolver {
             bool& converged);
 
  private:
-  void apply(const SolverContact& c, const Vec3& impulse);
-  bool sweep(std::size_t begin, std::size_t end, double tolerance2);
+  void apply(const SolverContact& c, const Vec3& impulse, int sweep);
+  bool sweep(std::size_t begin, std::size_t end, double tolerance2, int sweep_index);
 
   struct Body {
     Vec3 v, w;  // velocity and spin, side by side: one read per body
   };
   std::vector<Body> bodies_, start_;  // now, and before the sweeps
   std::vector<SolverContact> contacts_;
+  std::vector<std::int32_t> changed_in_;  // per body: the sweep that last changed it (0: the warm start)
 };
 
 }  // namespace packbed::rigid
