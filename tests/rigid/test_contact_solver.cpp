@@ -72,3 +72,33 @@ TEST_CASE("rigid solver: rows that stay open change nothing and converge in one 
     CHECK(solver.spin_change(slot).isZero(0));
   }
 }
+
+// The world reloads the rows in place every step (ContactSolver::contacts() keeps its storage), so
+// what a row remembers of its last visit must not outlive its solve. Here the second solve reuses
+// the first one's rows: the row between the two right spheres, left open in the first solve, must
+// close in the second, where the middle sphere runs into the right one.
+TEST_CASE("rigid solver: a row reloaded in place for the next step forgets its last visit", "[physics]") {
+  ContactSolver solver;
+  const std::vector<std::int32_t> group_start = {0, 2, 2};
+  bool converged = false;
+  solver.set_bodies(3);
+  solver.set_body(0, Vec3(4.0, 0, 0), Vec3::Zero());
+  solver.set_body(1, Vec3::Zero(), Vec3::Zero());
+  solver.set_body(2, Vec3(4.0, 0, 0), Vec3::Zero());
+  solver.contacts() = {touching_row(0, 1, 1.0), touching_row(1, 2, 1.0)};
+  solver.solve(group_start, 200, 1e-14, 1, converged);
+  REQUIRE(converged);
+  REQUIRE(solver.velocity_change(2).isZero(0));  // the right sphere ran ahead: its row stayed open
+
+  solver.set_bodies(3);
+  solver.set_body(1, Vec3(1.0, 0, 0), Vec3::Zero());
+  for (SolverContact& c : solver.contacts()) {
+    c.lambda_n = 0;
+    c.lambda_t.setZero();
+  }
+  solver.solve(group_start, 200, 1e-14, 1, converged);
+  REQUIRE(converged);
+  CHECK(solver.velocity_change(0).isZero(0));
+  CHECK(solver.velocity_change(1).x() == Approx(-0.5).epsilon(1e-9));
+  CHECK(solver.velocity_change(2).x() == Approx(0.5).epsilon(1e-9));
+}
