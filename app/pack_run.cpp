@@ -60,6 +60,7 @@ nlohmann::json dem_json(const DemStats& s) {
 nlohmann::json rigid_json(const RigidStats& s) {
   return {{"steps", s.steps},
           {"dt_s", s.dt_s},
+          {"longest_dt_s", s.longest_dt_s},
           {"physical_time_s", s.physical_time_s},
           {"mean_sweeps_per_step", s.mean_sweeps_per_step},
           {"unconverged_steps", s.unconverged_steps},

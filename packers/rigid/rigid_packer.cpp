@@ -36,10 +36,17 @@ rigid::WorldSettings world_settings(const Scene& scene, double r_min, double r_m
   w.gravity = Vec3(0, 0, -g);
   // The fastest sphere is one that fell from the top of the slab to the floor.
   const double fall_speed = std::max(std::sqrt(v0 * v0 + 2 * g * std::max(top_z, 0.0)), std::sqrt(g * r_min));
+  // Unless the scene fixes the step, each step lets the fastest awake sphere move step_fraction of the
+  // smallest radius: the step at the fall speed while the rain lands, up to twice that as the bed
+  // slows (the bounce threshold below holds for twice the step; rigid_world.hpp).
   w.dt = prm.dt > 0 ? prm.dt : prm.step_fraction * r_min / fall_speed;
-  if (prm.dt == 0)
-    st.warnings.push_back("assumed: rigid.dt = " + fmt(w.dt) + " s (" + fmt(prm.step_fraction) +
-                          " of the smallest radius at the fall speed " + fmt(fall_speed) + " m/s)");
+  if (prm.dt == 0) {
+    w.dt_max = 2 * w.dt;
+    w.step_distance = prm.step_fraction * r_min;
+    st.warnings.push_back("assumed: rigid steps of " + fmt(w.dt) + " .. " + fmt(w.dt_max) + " s (" +
+                          fmt(prm.step_fraction) + " of the smallest radius at the fastest awake sphere's speed; " +
+                          "the shortest at the fall speed " + fmt(fall_speed) + " m/s)");
+  }
   w.threads = threads;
   w.max_sweeps = prm.max_sweeps;
   w.sweeps_per_layer = prm.sweeps_per_layer;
@@ -86,6 +93,7 @@ void collect(rigid::World& world, RigidResult& result) {
   st.inserted = n;
   st.steps = c.steps;
   st.physical_time_s = world.time();
+  st.longest_dt_s = c.longest_dt;
   st.mean_sweeps_per_step = c.steps > 0 ? double(c.sweeps) / double(c.steps) : 0.0;
   st.unconverged_steps = c.unconverged_steps;
   st.largest_sweep_limit = c.largest_sweep_limit;
@@ -157,15 +165,17 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
     next += placed.size();
   };
 
+  // Batches enter every batch_steps shortest steps (the step a fixed-step pour takes), at the first
+  // step that starts at or after that time: at most one step late when steps are longer.
   const double batch_time = pour::rain_batch_time(pour, slab);
   const std::int64_t batch_steps = std::max<std::int64_t>(1, std::llround(batch_time / dt));
+  const double batch_period = static_cast<double>(batch_steps) * dt, time_slack = 1e-6 * dt;
   std::int64_t batches = 0;
   if (!rain) insert(radii.size());
   if (!rain && next < radii.size())
     st.warnings.push_back("cloud insertion placed " + std::to_string(next) + " of " + std::to_string(radii.size()) +
                           " spheres in the slab z = " + fmt(slab.z_min) + " .. " + fmt(slab.z_max) + " m");
   bool insertion_done = !rain;
-  const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(prm.max_time / dt));
   // The pour has settled when every sphere sleeps, or when for sleep_time no awake sphere has been
   // fast enough to wake another (wake_speed), leaving aside spheres awake for more than ten sleep
   // times as long as they are no more than settle_awake_fraction of the bed (at least one): those
@@ -176,8 +186,8 @@ RigidResult rigid_pack(const Scene& scene, const std::vector<double>& radii, int
   const double long_awake = 10 * st.sleep_time;
   const int rollers_allowed = std::max<int>(1, static_cast<int>(prm.settle_awake_fraction * radii.size()));
   double quiet_since = -1.0, few_awake_since = -1.0;
-  for (std::int64_t s = 0; s < max_steps; ++s) {
-    if (!insertion_done && s % batch_steps == 0) {
+  for (std::int64_t s = 0; world.time() < prm.max_time - time_slack; ++s) {
+    if (!insertion_done && world.time() >= static_cast<double>(batches) * batch_period - time_slack) {
       const std::size_t want = pour::rain_count_due(pour, batches, batch_steps, dt, radii.size());
       if (want > next) insert(want - next);
       ++batches;

@@ -19,7 +19,8 @@ namespace packbed {
 struct RigidStats {
   std::int64_t requested = 0, inserted = 0;
   std::int64_t steps = 0;
-  double dt_s = 0.0, physical_time_s = 0.0;
+  double dt_s = 0.0, physical_time_s = 0.0;  // the shortest step (with adaptive steps), the time poured
+  double longest_dt_s = 0.0;
   double mean_sweeps_per_step = 0.0;
   std::int64_t unconverged_steps = 0;   // steps whose sweeps hit their limit
   int largest_sweep_limit = 0;          // rigid.max_sweeps, or more in a deep awake bed

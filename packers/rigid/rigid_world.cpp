@@ -58,6 +58,7 @@ auto within_reach(const Vec3& x, double reach, F& f) {
 
 World::World(WallSet walls, const WorldSettings& settings) : walls_(std::move(walls)), settings_(settings) {
   if (settings_.bounce_threshold <= 0) settings_.bounce_threshold = 4 * settings_.gravity.norm() * settings_.dt;
+  dt_ = settings_.dt;
 }
 
 int World::add(const Vec3& x, const Vec3& v, double radius, double density) {
@@ -82,8 +83,8 @@ int World::add(const Vec3& x, const Vec3& v, double radius, double density) {
   lists_.add_sphere();
   ++awake_count_;
   r_max_ = std::max(r_max_, radius);
-  const double weight_impulse = mass * settings_.gravity.norm() * settings_.dt;
-  min_weight_impulse_ = min_weight_impulse_ > 0 ? std::min(min_weight_impulse_, weight_impulse) : weight_impulse;
+  const double weight = mass * settings_.gravity.norm();
+  min_weight_ = min_weight_ > 0 ? std::min(min_weight_, weight) : weight;
   return i;
 }
 
@@ -106,7 +107,7 @@ void World::set_awake(int i, bool awake) {
     w_[i].setZero();
     // Asleep, it still starts the next step with gravity's speed: within the skin at that speed or
     // a sleeper outside it.
-    if (lists_.built() && !lists_.update_within(i, x_[i], speed_bound(i), settings_.dt, kSlopRel * r_[i]))
+    if (lists_.built() && !lists_.update_within(i, x_[i], speed_bound(i), dt_, kSlopRel * r_[i]))
       lists_.add_sleeper_outside(i);
     --awake_count_;
     ++counters_.sleeps;
@@ -118,7 +119,7 @@ void World::set_awake(int i, bool awake) {
 }
 
 double World::reach(double r, double v, double v_max) const {
-  return r + r_max_ + (v + v_max) * settings_.dt + kSlopRel * r;
+  return r + r_max_ + (v + v_max) * dt_ + kSlopRel * r;
 }
 
 // The resting list is rebuilt when a tenth of it has changed (or the largest sphere has grown,
@@ -179,7 +180,7 @@ void World::for_each_candidate(std::int32_t a, double reach, F&& f) const {
 }
 
 double World::speed_bound(std::int32_t i) const {
-  return std::max(v_[i].norm(), w_[i].norm() * r_[i]) + settings_.gravity.norm() * settings_.dt;
+  return std::max(v_[i].norm(), w_[i].norm() * r_[i]) + settings_.gravity.norm() * dt_;
 }
 
 // The lists are built again when the slow spheres that cannot walk a list (outside the skin, woken
@@ -191,7 +192,7 @@ void World::prepare_lists() {
   constexpr double kSlowStepRel = 0.05;
   lists_on_ = settings_.neighbour_lists;
   if (!lists_on_) return;
-  const double dt = settings_.dt;
+  const double dt = dt_;
   // The same vector before and after a build (which empties it).
   const std::vector<std::int32_t>& sleepers_outside = lists_.sleepers_outside(awake_);
   bool build = !lists_.built();
@@ -235,14 +236,14 @@ void World::build_lists() {
   for_awake_in_parallel(list_of, flat);
   for (std::size_t k = 0; k < flat.size(); k += 2 + static_cast<std::size_t>(flat[k + 1]))
     lists_.add_list(flat[k], flat.data() + k + 2, flat.data() + k + 2 + flat[k + 1]);
-  for (std::int32_t i : awake_ids_) lists_.update_within(i, x_[i], speed_bound(i), settings_.dt, kSlopRel * r_[i]);
+  for (std::int32_t i : awake_ids_) lists_.update_within(i, x_[i], speed_bound(i), dt_, kSlopRel * r_[i]);
 }
 
 // A moving sphere wakes the sleeping spheres it is about to touch when it is fast (an impact), and
 // those resting on it as soon as it moves at all (their support is going).
 void World::wake_touched() {
   if (!settings_.sleeping || awake_count_ == size()) return;
-  const double dt = settings_.dt;
+  const double dt = dt_;
   auto wake_near = [&](std::int32_t i, std::vector<std::int32_t>& to_wake) {
     const double speed = std::max(v_[i].norm(), w_[i].norm() * r_[i]);
     if (speed <= settings_.sleep_speed) return;
@@ -297,7 +298,7 @@ void World::for_awake_in_parallel(F&& f, std::vector<T>& out) {
 }
 
 void World::find_contacts() {
-  const double dt = settings_.dt;
+  const double dt = dt_;
   // b >= 0 a sphere, else a wall.
   auto make_contact = [&](int a, int b, const Vec3& n, double gap, double mu, double e) {
     Contact c;
@@ -600,7 +601,7 @@ void World::update_sleep() {
       anchor_[i] = x_[i];
       still_time_[i] = 0.0;
     } else {
-      still_time_[i] += settings_.dt;
+      still_time_[i] += dt_;
       if (supported_[i] && still_time_[i] >= settings_.sleep_time) {
         set_awake(i, false);
         stays_awake = false;
@@ -635,8 +636,22 @@ int World::sweep_limit() const {
   return std::max(settings_.max_sweeps, static_cast<int>(std::ceil(settings_.sweeps_per_layer * layers)));
 }
 
-void World::step() {
-  const double dt = settings_.dt;
+double World::step_length(double longest) const {
+  double dt = settings_.dt;
+  if (settings_.dt_max > settings_.dt) {
+    // The fastest centre after this step's gravity, at the longest step.
+    double v = 0.0;
+    for (std::int32_t i : awake_ids_) v = std::max(v, v_[i].squaredNorm());
+    v = std::sqrt(v) + settings_.gravity.norm() * settings_.dt_max;
+    dt = std::clamp(settings_.step_distance / v, settings_.dt, settings_.dt_max);
+  }
+  return std::min(dt, longest);
+}
+
+void World::step(double longest) {
+  dt_ = step_length(longest);
+  counters_.longest_dt = std::max(counters_.longest_dt, dt_);
+  const double dt = dt_;
   refresh_bins();
   prepare_lists();
   wake_touched();
@@ -649,7 +664,7 @@ void World::step() {
   warm_start();
   group_contacts();
   load_solver();
-  const double tolerance = settings_.sweep_tolerance * min_weight_impulse_;
+  const double tolerance = settings_.sweep_tolerance * (min_weight_ * dt);
   bool converged = true;
   const int limit = sweep_limit();
   counters_.largest_sweep_limit = std::max(counters_.largest_sweep_limit, limit);

@@ -20,6 +20,7 @@
 //
 // Conventions: a contact's normal points from its second body (sphere b or a wall) to sphere a;
 // u_n < 0 approaches. Sphere inertia 0.4 m r². Deterministic: every loop runs in index order.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -33,7 +34,12 @@
 namespace packbed::rigid {
 
 struct WorldSettings {
-  double dt = 1e-4;                   // [s]
+  double dt = 1e-4;                   // [s] the step; with adaptive steps the shortest one
+  // Adaptive steps: each step is as long as lets the fastest awake centre move step_distance, within
+  // [dt, dt_max] (dt_max <= dt: every step dt). The bounce threshold's default, 4 g dt, stays above
+  // the approach speed a resting contact gains in a step, g dt_max, as long as dt_max <= 2 dt.
+  double dt_max = 0.0;                // [s]
+  double step_distance = 0.0;         // [m]
   Vec3 gravity = Vec3(0, 0, -9.81);   // [m/s²]; tilt it to model an incline
   int max_sweeps = 20;                // Gauss–Seidel sweeps per step, at most (in a shallow awake bed)
   // A step whose awake load-bearing spheres span L layers of layer_height gets up to
@@ -81,6 +87,7 @@ struct WorldCounters {
   std::int64_t list_builds = 0;      // neighbour list builds
   std::int64_t final_sweeps = 0;     // sweeps of the final overlap removal, over its rounds
   std::int64_t list_walks = 0;       // awake spheres that walked their list, summed over steps
+  double longest_dt = 0.0;           // [s]
 };
 
 class World {
@@ -90,7 +97,10 @@ class World {
   // Adds an awake sphere (no spin); returns its index.
   int add(const Vec3& x, const Vec3& v, double radius, double density);
 
-  void step();
+  // One step of step_length(longest): no longer than `longest` [s] (a caller's next event).
+  void step(double longest = INFINITY);
+  // The step the world would take now, no longer than `longest`.
+  double step_length(double longest = INFINITY) const;
 
   // Removes overlaps left at the end (every sphere movable again): Gauss–Seidel projections until
   // the largest overlap is below tolerance_rel × own radius or max_sweeps. Returns the largest
@@ -106,6 +116,7 @@ class World {
   double radius(int i) const { return r_[i]; }
   void set_angular_velocity(int i, const Vec3& w) { w_[i] = w; }
   double time() const { return time_; }
+  double last_dt() const { return dt_; }  // the last step's length [s]
   const WorldSettings& settings() const { return settings_; }
   const WorldCounters& counters() const { return counters_; }
   const WallSet& walls() const { return walls_; }
@@ -200,7 +211,8 @@ class World {
   std::vector<double> awake_since_;  // time each awake sphere was added or last woken
   std::vector<Vec3> anchor_;  // where each awake sphere's current still window began
   int awake_count_ = 0;
-  double r_max_ = 0.0, min_weight_impulse_ = 0.0;
+  double r_max_ = 0.0, min_weight_ = 0.0;  // the largest radius, the lightest sphere's weight [N]
+  double dt_ = 0.0;  // this step's length
   double v_max_ = 0.0;  // fastest awake sphere after gravity, this step
   double time_ = 0.0;
 

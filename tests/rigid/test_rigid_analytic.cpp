@@ -72,6 +72,50 @@ TEST_CASE("rigid: a sphere dropped on the floor rebounds to e^2 of its height, b
   CHECK(world.position(0).x() == Approx(0.0).margin(1e-12));
 }
 
+// With adaptive steps a falling sphere's step shrinks as it speeds up, so that it never moves more
+// than step_distance in a step, and grows back to dt_max near the apex; the bounces are events, so
+// the apexes still follow e^2 per bounce.
+TEST_CASE("rigid: adaptive steps keep the fastest sphere to step_distance per step, and the bounces to e^2",
+          "[physics]") {
+  const double e = 0.8, h0 = 0.02, dt = 1e-5;
+  WorldSettings s = settings(dt, 0.3, e);
+  s.dt_max = 2 * dt;
+  // Reached at 0.4 m/s: the impact speed, sqrt(2 g h0) = 0.63 m/s, takes steps of 1.27e-5 s.
+  s.step_distance = 0.4 * s.dt_max;
+  World world(floor_only(), s);
+  world.add(Vec3(0, 0, r + h0), Vec3::Zero(), r, rho);
+  std::vector<double> apexes;
+  double prev_vz = 0.0, top = 0.0, shortest = INFINITY, longest = 0.0, farthest = 0.0;
+  bool rising = false;
+  for (int step = 0; step < 200'000 && world.awake(0); ++step) {
+    const Vec3 before = world.position(0);
+    world.step();
+    shortest = std::min(shortest, world.last_dt());
+    longest = std::max(longest, world.last_dt());
+    farthest = std::max(farthest, (world.position(0) - before).norm());
+    const double vz = world.velocity(0).z(), z = world.position(0).z() - r;
+    if (vz > 0 && prev_vz <= 0) rising = true, top = z;
+    if (rising) top = std::max(top, z);
+    if (rising && vz <= 0 && prev_vz > 0) {
+      apexes.push_back(top);
+      rising = false;
+    }
+    prev_vz = vz;
+  }
+  CHECK(farthest <= s.step_distance * (1 + 1e-12));
+  CHECK(longest == s.dt_max);
+  CHECK(shortest >= dt);
+  CHECK(shortest < 1.3e-5);
+  REQUIRE(apexes.size() >= 3);
+  double expected = h0;
+  for (int k = 0; k < 3; ++k) {
+    expected *= e * e;
+    INFO("bounce " << k + 1);
+    CHECK(apexes[k] == Approx(expected).margin(2 * std::sqrt(2 * 9.81 * h0) * s.dt_max + 1e-3 * expected));
+  }
+  CHECK_FALSE(world.awake(0));
+}
+
 TEST_CASE("rigid: a sphere on an incline rolls without slipping below the friction angle, slides above it",
           "[physics]") {
   // Gravity tilted by theta about y is a floor inclined by theta. Rolling without slipping needs
