@@ -147,9 +147,12 @@ void World::refresh_bins() {
 
 void World::rebuild_moving() {
   moving_ids_.assign(awake_ids_.begin(), awake_ids_.end());
+  new_sleeper_ids_.clear();
   for (std::int32_t i : pending_)
-    if (!awake_[i]) moving_ids_.push_back(i);
+    if (!awake_[i]) new_sleeper_ids_.push_back(i);
+  moving_ids_.insert(moving_ids_.end(), new_sleeper_ids_.begin(), new_sleeper_ids_.end());
   bins_.set_moving(moving_ids_, x_, r_);
+  bins_.set_new_sleepers(new_sleeper_ids_, x_, r_);
 }
 
 // f(id, squared centre distance) for every sphere but the query's own whose centre lies within
@@ -177,6 +180,20 @@ void World::for_each_candidate(std::int32_t a, double reach, F&& f) const {
     if (d2 < reach2) f(b, d2);
   });
   bins_.for_each_outside(x, reach, within_reach(x, reach, f));
+}
+
+template <class F>
+void World::for_each_sleeping_candidate(std::int32_t a, double reach, F&& f) const {
+  if (lists_on_ && lists_.walks_list(a)) {
+    for_each_candidate(a, reach, f);
+    return;
+  }
+  const Vec3& x = x_[a];
+  const auto visit = within_reach(x, reach, f);
+  bins_.for_each_resting(x, reach, [&](const SphereBins::Entry& e) {
+    if (in_resting_[e.id]) visit(e);
+  });
+  bins_.for_each_new_sleeper(x, reach, visit);
 }
 
 double World::speed_bound(std::int32_t i) const {
@@ -249,7 +266,7 @@ void World::wake_touched() {
     if (speed <= settings_.sleep_speed) return;
     const bool impact = speed > settings_.wake_speed;
     const double slop = kSlopRel * r_[i];
-    for_each_candidate(i, reach(r_[i], speed, 0.0), [&](std::int32_t j, double d2) {
+    for_each_sleeping_candidate(i, reach(r_[i], speed, 0.0), [&](std::int32_t j, double d2) {
       if (awake_[j]) return;
       if (!impact && x_[j].z() <= x_[i].z()) return;
       const double touch = r_[i] + r_[j] + speed * dt + slop;
@@ -454,6 +471,10 @@ void World::group_contacts() {
 }
 
 // The solver's copy of the step, in the order of group_contacts.
+int World::loop_threads(std::int64_t count) const {
+  return count >= 4096 ? std::max(1, settings_.threads) : 1;
+}
+
 void World::load_solver() {
   const std::int32_t static_slot = static_cast<std::int32_t>(awake_ids_.size());
   solver_.set_bodies(static_slot);
@@ -463,7 +484,9 @@ void World::load_solver() {
   }
   std::vector<SolverContact>& rows = solver_.contacts();
   rows.resize(contacts_.size());
-  for (std::size_t p = 0; p < contacts_.size(); ++p) {
+  const std::int64_t count = static_cast<std::int64_t>(contacts_.size());
+#pragma omp parallel for num_threads(loop_threads(count)) schedule(static)
+  for (std::int64_t p = 0; p < count; ++p) {
     const Contact& c = contacts_[order_[p]];
     const double wa = inv_mass_[c.a], wb = contact_inverse_mass(c.b);
     SolverContact& row = rows[p];
@@ -490,14 +513,22 @@ void World::load_solver() {
 // velocity changes into the spheres.
 void World::store_solver() {
   const std::vector<SolverContact>& rows = solver_.contacts();
-  for (std::size_t p = 0; p < rows.size(); ++p) {
-    Contact& c = contacts_[order_[p]];
-    c.lambda_n = rows[p].lambda_n;
-    c.lambda_t = rows[p].lambda_t;
-  }
-  for (std::int32_t i : awake_ids_) {
-    v_[i] += solver_.velocity_change(solver_slot_[i]);
-    w_[i] += solver_.spin_change(solver_slot_[i]);
+  const std::int64_t count = static_cast<std::int64_t>(rows.size());
+#pragma omp parallel num_threads(loop_threads(count))
+  {
+#pragma omp for schedule(static) nowait
+    for (std::int64_t p = 0; p < count; ++p) {
+      Contact& c = contacts_[order_[p]];
+      c.lambda_n = rows[p].lambda_n;
+      c.lambda_t = rows[p].lambda_t;
+    }
+    const std::int64_t awake = static_cast<std::int64_t>(awake_ids_.size());
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < awake; ++k) {
+      const std::int32_t i = awake_ids_[k];
+      v_[i] += solver_.velocity_change(solver_slot_[i]);
+      w_[i] += solver_.spin_change(solver_slot_[i]);
+    }
   }
 }
 
@@ -675,7 +706,6 @@ void World::step(double longest) {
   if (!converged) ++counters_.unconverged_steps;
   for (std::int32_t i : awake_ids_) x_[i] += v_[i] * dt;
   update_sleep();
-
   counters_.contact_steps += static_cast<std::int64_t>(contacts_.size());
   counters_.awake_sphere_steps += awake_count_;
   std::swap(prev_, contacts_);

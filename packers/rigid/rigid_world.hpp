@@ -168,6 +168,8 @@ class World {
   // The contacts' sweep groups and order (order_, group_start_) and the awake spheres' solver slots.
   void group_contacts();
   void load_solver();
+  // Threads for a loop of `count` independent iterations: one for a short loop.
+  int loop_threads(std::int64_t count) const;
   // The sweep limit of this step: max_sweeps, or sweeps_per_layer per layer of the awake load-bearing
   // spheres.
   int sweep_limit() const;
@@ -194,6 +196,10 @@ class World {
   // perhaps others.
   template <class F>
   void for_each_candidate(std::int32_t a, double reach, F&& f) const;
+  // The same, for the wake test, which wants only the sleeping spheres: a sphere that scans the
+  // grid skips the awake ones (the rain's neighbours in flight).
+  template <class F>
+  void for_each_sleeping_candidate(std::int32_t a, double reach, F&& f) const;
   template <class T, class F>
   void for_awake_in_parallel(F&& f, std::vector<T>& out);
   // Largest centre distance at which an awake sphere of radius r and speed v can touch anything
@@ -221,7 +227,7 @@ class World {
   SphereBins bins_;
   double bins_r_max_ = 0.0;
   std::vector<char> in_resting_, pending_flag_;
-  std::vector<std::int32_t> pending_, moving_ids_;
+  std::vector<std::int32_t> pending_, moving_ids_, new_sleeper_ids_;  // new_sleeper_ids_: pending_ still asleep
   int resting_count_ = 0, resting_stale_ = 0;  // resting spheres at the rebuild, and woken since
   NeighbourLists lists_;
   bool lists_on_ = false;  // this step's contacts come from the lists

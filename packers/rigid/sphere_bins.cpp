@@ -17,6 +17,8 @@ void SphereBins::rebuild(const Vec3& lo, const Vec3& hi, double cell, std::size_
   moving_.clear();
   outside_start_.assign(resting_start_.size(), 0);
   outside_.clear();
+  new_sleepers_start_.assign(resting_start_.size(), 0);
+  new_sleepers_.clear();
 }
 
 // Counting sort of the ids by cell, ascending id order kept within a cell.

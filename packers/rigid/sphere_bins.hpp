@@ -1,5 +1,5 @@
 #pragma once
-// Where the rigid world's spheres are, for contact finding: one box of cubic cells, two lists on it,
+// Where the rigid world's spheres are, for contact finding: one box of cubic cells, lists on it,
 // each with the positions copied in cell order so that a scan reads memory in order.
 //  - The resting list holds the spheres that were asleep when it was last built (a sleeping sphere
 //    does not move). It is rebuilt only when enough spheres have fallen asleep or woken since.
@@ -41,6 +41,16 @@ class SphereBins {
   template <class F>
   void for_each_outside(const Vec3& x, double reach, F&& f) const {
     if (!outside_.empty()) scan(outside_start_, outside_, x, reach, f);
+  }
+
+  // The fourth list: the moving list's sleepers (asleep since the resting list was built), for the
+  // wake test, which looks for sleeping spheres only.
+  void set_new_sleepers(const std::vector<std::int32_t>& ids, const std::vector<Vec3>& x, const std::vector<double>& r) {
+    fill(ids, x, r, new_sleepers_start_, new_sleepers_);
+  }
+  template <class F>
+  void for_each_new_sleeper(const Vec3& x, double reach, F&& f) const {
+    if (!new_sleepers_.empty()) scan(new_sleepers_start_, new_sleepers_, x, reach, f);
   }
 
   // The moving spheres in cell order.
@@ -87,8 +97,8 @@ class SphereBins {
   double cell_ = 1.0;
   int dims_[3] = {1, 1, 1};
   // Cell c holds entries[start[c] .. start[c+1]).
-  std::vector<std::int32_t> resting_start_{0, 0}, moving_start_{0, 0}, outside_start_{0, 0};
-  std::vector<Entry> resting_, moving_, outside_;
+  std::vector<std::int32_t> resting_start_{0, 0}, moving_start_{0, 0}, outside_start_{0, 0}, new_sleepers_start_{0, 0};
+  std::vector<Entry> resting_, moving_, outside_, new_sleepers_;
   std::vector<std::int32_t> cell_of_, cursor_;  // scratch of fill
 };
 
