@@ -214,13 +214,16 @@ void World::prepare_lists() {
   const std::vector<std::int32_t>& sleepers_outside = lists_.sleepers_outside(awake_);
   bool build = !lists_.built();
   if (!build) {
-    std::size_t slow_scanning = 0;
-    for (std::int32_t i : awake_ids_) {
+    std::int64_t slow_scanning = 0;
+    const std::int64_t awake = static_cast<std::int64_t>(awake_ids_.size());
+#pragma omp parallel for num_threads(loop_threads(awake)) schedule(static) reduction(+ : slow_scanning)
+    for (std::int64_t k = 0; k < awake; ++k) {
+      const std::int32_t i = awake_ids_[k];
       const double speed = speed_bound(i);
       const bool in = lists_.update_within(i, x_[i], speed, dt, kSlopRel * r_[i]);
       if (!(in && lists_.walks_list(i)) && speed * dt < kSlowStepRel * lists_.skin()) ++slow_scanning;
     }
-    build = slow_scanning + sleepers_outside.size() > awake_ids_.size() / 8 + 32;
+    build = static_cast<std::size_t>(slow_scanning) + sleepers_outside.size() > awake_ids_.size() / 8 + 32;
   }
   if (build) build_lists();
   outside_ids_.clear();
@@ -386,19 +389,29 @@ Vec3 World::sphere_contact_velocity(const Contact& c) const {
 // ascending order, so one merge walk finds them. Impacts start cold (their impulse does not repeat).
 // The solver applies these starting impulses.
 void World::warm_start() {
-  std::size_t k = 0;
-  for (Contact& c : contacts_) {
-    while (k < prev_.size() && prev_[k].a < c.a) ++k;
-    if (c.impact) continue;
-    for (std::size_t j = k; j < prev_.size() && prev_[j].a == c.a; ++j) {
-      const Contact& p = prev_[j];
-      if (p.b != c.b) continue;
-      c.lambda_n = p.lambda_n;
-      Vec3 t = p.lambda_t - p.lambda_t.dot(c.n) * c.n;
-      const double limit = c.mu * c.lambda_n, norm = t.norm();
-      if (norm > limit) t *= limit / norm;
-      c.lambda_t = t;
-      break;
+  const std::int64_t count = static_cast<std::int64_t>(contacts_.size());
+  const int threads = loop_threads(count), blocks = threads;
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int block = 0; block < blocks; ++block) {
+    const std::int64_t begin = count * block / blocks, end = count * (block + 1) / blocks;
+    if (begin == end) continue;
+    const auto first = std::lower_bound(prev_.begin(), prev_.end(), contacts_[begin].a,
+                                        [](const Contact& p, std::int32_t a) { return p.a < a; });
+    std::size_t k = static_cast<std::size_t>(first - prev_.begin());
+    for (std::int64_t q = begin; q < end; ++q) {
+      Contact& c = contacts_[q];
+      while (k < prev_.size() && prev_[k].a < c.a) ++k;
+      if (c.impact) continue;
+      for (std::size_t j = k; j < prev_.size() && prev_[j].a == c.a; ++j) {
+        const Contact& p = prev_[j];
+        if (p.b != c.b) continue;
+        c.lambda_n = p.lambda_n;
+        Vec3 t = p.lambda_t - p.lambda_t.dot(c.n) * c.n;
+        const double limit = c.mu * c.lambda_n, norm = t.norm();
+        if (norm > limit) t *= limit / norm;
+        c.lambda_t = t;
+        break;
+      }
     }
   }
 }
@@ -415,15 +428,22 @@ void World::group_contacts() {
   std::vector<double>& xs = scratch_.contact_x;
   xs.clear();
   for (const Contact& c : contacts_) xs.push_back(x_[c.a].x());
-  double splits[kGroups - 1];
-  for (int g = 1; g < kGroups; ++g) {
-    if (xs.empty()) {
-      splits[g - 1] = 0.0;
-      continue;
+  // The quartiles: the median, then the median of each half (each its exact order statistic, so the
+  // same as three selections over the whole, in two thirds of the work).
+  static_assert(kGroups == 4, "the splits are the quartiles");
+  double splits[kGroups - 1] = {0.0, 0.0, 0.0};
+  if (xs.size() >= kGroups) {
+    const auto at = [&](int g) { return xs.begin() + static_cast<std::ptrdiff_t>(xs.size() * g / kGroups); };
+    std::nth_element(xs.begin(), at(2), xs.end());
+    std::nth_element(xs.begin(), at(1), at(2));
+    std::nth_element(at(2) + 1, at(3), xs.end());
+    for (int g = 1; g < kGroups; ++g) splits[g - 1] = *at(g);
+  } else {
+    for (int g = 1; g < kGroups && !xs.empty(); ++g) {
+      auto nth = xs.begin() + static_cast<std::ptrdiff_t>(xs.size() * g / kGroups);
+      std::nth_element(xs.begin(), nth, xs.end());
+      splits[g - 1] = *nth;
     }
-    auto nth = xs.begin() + static_cast<std::ptrdiff_t>(xs.size() * g / kGroups);
-    std::nth_element(xs.begin(), nth, xs.end());
-    splits[g - 1] = *nth;
   }
   auto slab = [&](std::int32_t i) {
     return static_cast<int>(std::upper_bound(splits, splits + kGroups - 1, x_[i].x()) - splits);
