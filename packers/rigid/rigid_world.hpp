@@ -36,8 +36,8 @@ namespace packbed::rigid {
 struct WorldSettings {
   double dt = 1e-4;                   // [s] the step; with adaptive steps the shortest one
   // Adaptive steps: each step is as long as lets the fastest awake centre move step_distance, within
-  // [dt, dt_max] (dt_max <= dt: every step dt). The bounce threshold's default, 4 g dt, stays above
-  // the approach speed a resting contact gains in a step, g dt_max, as long as dt_max <= 2 dt.
+  // [dt, dt_max] (dt_max <= dt: every step dt). The bounce threshold's default, 4 g dt, is at least
+  // twice the approach speed a resting contact gains in a step, g dt_max, as long as dt_max <= 2 dt.
   double dt_max = 0.0;                // [s]
   double step_distance = 0.0;         // [m]
   Vec3 gravity = Vec3(0, 0, -9.81);   // [m/s²]; tilt it to model an incline
