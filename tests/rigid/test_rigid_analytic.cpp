@@ -35,20 +35,18 @@ WorldSettings settings(double dt, double mu, double e) {
   return s;
 }
 
-}  // namespace
-
-TEST_CASE("rigid: a sphere dropped on the floor rebounds to e^2 of its height, bounce after bounce, then rests",
-          "[physics]") {
-  const double e = 0.8, h0 = 0.02, dt = 2e-6;  // drop height of the centre above its rest height
-  WorldSettings s = settings(dt, 0.3, e);
-  World world(floor_only(), s);
-  world.add(Vec3(0, 0, r + h0), Vec3::Zero(), r, rho);
-  // Apexes: the highest point after each floor contact.
+// Steps a world whose sphere 0 bounces on the floor until it sleeps (or max_steps), calling
+// after_step(position before the step) after each step; returns the apexes, the highest point of
+// the centre above its rest height after each floor contact.
+template <class F>
+std::vector<double> bounce_apexes(World& world, int max_steps, F&& after_step) {
   std::vector<double> apexes;
   double prev_vz = 0.0, top = 0.0;
   bool rising = false;
-  for (int step = 0; step < 2'000'000 && world.awake(0); ++step) {
+  for (int step = 0; step < max_steps && world.awake(0); ++step) {
+    const Vec3 before = world.position(0);
     world.step();
+    after_step(before);
     const double vz = world.velocity(0).z(), z = world.position(0).z() - r;
     if (vz > 0 && prev_vz <= 0) rising = true, top = z;
     if (rising) top = std::max(top, z);
@@ -58,6 +56,18 @@ TEST_CASE("rigid: a sphere dropped on the floor rebounds to e^2 of its height, b
     }
     prev_vz = vz;
   }
+  return apexes;
+}
+
+}  // namespace
+
+TEST_CASE("rigid: a sphere dropped on the floor rebounds to e^2 of its height, bounce after bounce, then rests",
+          "[physics]") {
+  const double e = 0.8, h0 = 0.02, dt = 2e-6;  // drop height of the centre above its rest height
+  WorldSettings s = settings(dt, 0.3, e);
+  World world(floor_only(), s);
+  world.add(Vec3(0, 0, r + h0), Vec3::Zero(), r, rho);
+  const std::vector<double> apexes = bounce_apexes(world, 2'000'000, [](const Vec3&) {});
   REQUIRE(apexes.size() >= 4);
   double expected = h0;
   for (int k = 0; k < 4; ++k) {
@@ -84,24 +94,12 @@ TEST_CASE("rigid: adaptive steps keep the fastest sphere to step_distance per st
   s.step_distance = 0.4 * s.dt_max;
   World world(floor_only(), s);
   world.add(Vec3(0, 0, r + h0), Vec3::Zero(), r, rho);
-  std::vector<double> apexes;
-  double prev_vz = 0.0, top = 0.0, shortest = INFINITY, longest = 0.0, farthest = 0.0;
-  bool rising = false;
-  for (int step = 0; step < 200'000 && world.awake(0); ++step) {
-    const Vec3 before = world.position(0);
-    world.step();
+  double shortest = INFINITY, longest = 0.0, farthest = 0.0;
+  const std::vector<double> apexes = bounce_apexes(world, 200'000, [&](const Vec3& before) {
     shortest = std::min(shortest, world.last_dt());
     longest = std::max(longest, world.last_dt());
     farthest = std::max(farthest, (world.position(0) - before).norm());
-    const double vz = world.velocity(0).z(), z = world.position(0).z() - r;
-    if (vz > 0 && prev_vz <= 0) rising = true, top = z;
-    if (rising) top = std::max(top, z);
-    if (rising && vz <= 0 && prev_vz > 0) {
-      apexes.push_back(top);
-      rising = false;
-    }
-    prev_vz = vz;
-  }
+  });
   CHECK(farthest <= s.step_distance * (1 + 1e-12));
   CHECK(longest == s.dt_max);
   CHECK(shortest >= dt);
