@@ -152,7 +152,6 @@ void World::rebuild_moving() {
     if (!awake_[i]) new_sleeper_ids_.push_back(i);
   moving_ids_.insert(moving_ids_.end(), new_sleeper_ids_.begin(), new_sleeper_ids_.end());
   bins_.set_moving(moving_ids_, x_, r_);
-  bins_.set_new_sleepers(new_sleeper_ids_, x_, r_);
 }
 
 // f(id, squared centre distance) for every sphere but the query's own whose centre lies within
@@ -263,6 +262,7 @@ void World::build_lists() {
 // those resting on it as soon as it moves at all (their support is going).
 void World::wake_touched() {
   if (!settings_.sleeping || awake_count_ == size()) return;
+  bins_.set_new_sleepers(new_sleeper_ids_, x_, r_);
   const double dt = dt_;
   auto wake_near = [&](std::int32_t i, std::vector<std::int32_t>& to_wake) {
     const double speed = std::max(v_[i].norm(), w_[i].norm() * r_[i]);
@@ -390,8 +390,9 @@ Vec3 World::sphere_contact_velocity(const Contact& c) const {
 // The solver applies these starting impulses.
 void World::warm_start() {
   const std::int64_t count = static_cast<std::int64_t>(contacts_.size());
-  const int threads = loop_threads(count), blocks = threads;
-#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  // One block per thread, each starting its merge walk where its first sphere's run begins.
+  const int blocks = loop_threads(count);
+#pragma omp parallel for num_threads(blocks) schedule(static, 1)
   for (int block = 0; block < blocks; ++block) {
     const std::int64_t begin = count * block / blocks, end = count * (block + 1) / blocks;
     if (begin == end) continue;
@@ -430,21 +431,19 @@ void World::group_contacts() {
   for (const Contact& c : contacts_) xs.push_back(x_[c.a].x());
   // The quartiles: the median, then the median of each half (each its exact order statistic, so the
   // same as three selections over the whole, in two thirds of the work).
+  // (Fewer contacts than groups are sorted: the halves would be empty.)
   static_assert(kGroups == 4, "the splits are the quartiles");
   double splits[kGroups - 1] = {0.0, 0.0, 0.0};
-  if (xs.size() >= kGroups) {
-    const auto at = [&](int g) { return xs.begin() + static_cast<std::ptrdiff_t>(xs.size() * g / kGroups); };
+  const auto at = [&](int g) { return xs.begin() + static_cast<std::ptrdiff_t>(xs.size() * g / kGroups); };
+  if (xs.size() < kGroups) {
+    std::sort(xs.begin(), xs.end());
+  } else {
     std::nth_element(xs.begin(), at(2), xs.end());
     std::nth_element(xs.begin(), at(1), at(2));
     std::nth_element(at(2) + 1, at(3), xs.end());
-    for (int g = 1; g < kGroups; ++g) splits[g - 1] = *at(g);
-  } else {
-    for (int g = 1; g < kGroups && !xs.empty(); ++g) {
-      auto nth = xs.begin() + static_cast<std::ptrdiff_t>(xs.size() * g / kGroups);
-      std::nth_element(xs.begin(), nth, xs.end());
-      splits[g - 1] = *nth;
-    }
   }
+  if (!xs.empty())
+    for (int g = 1; g < kGroups; ++g) splits[g - 1] = *at(g);
   auto slab = [&](std::int32_t i) {
     return static_cast<int>(std::upper_bound(splits, splits + kGroups - 1, x_[i].x()) - splits);
   };
@@ -687,7 +686,7 @@ int World::sweep_limit() const {
   return std::max(settings_.max_sweeps, static_cast<int>(std::ceil(settings_.sweeps_per_layer * layers)));
 }
 
-double World::step_length(double longest) const {
+double World::step_length() const {
   double dt = settings_.dt;
   if (settings_.dt_max > settings_.dt) {
     // The fastest centre after this step's gravity, at the longest step.
@@ -696,11 +695,11 @@ double World::step_length(double longest) const {
     v = std::sqrt(v) + settings_.gravity.norm() * settings_.dt_max;
     dt = std::clamp(settings_.step_distance / v, settings_.dt, settings_.dt_max);
   }
-  return std::min(dt, longest);
+  return dt;
 }
 
-void World::step(double longest) {
-  dt_ = step_length(longest);
+void World::step() {
+  dt_ = step_length();
   counters_.longest_dt = std::max(counters_.longest_dt, dt_);
   const double dt = dt_;
   refresh_bins();

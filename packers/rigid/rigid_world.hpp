@@ -20,7 +20,6 @@
 //
 // Conventions: a contact's normal points from its second body (sphere b or a wall) to sphere a;
 // u_n < 0 approaches. Sphere inertia 0.4 m r². Deterministic: every loop runs in index order.
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -97,10 +96,8 @@ class World {
   // Adds an awake sphere (no spin); returns its index.
   int add(const Vec3& x, const Vec3& v, double radius, double density);
 
-  // One step of step_length(longest): no longer than `longest` [s] (a caller's next event).
-  void step(double longest = INFINITY);
-  // The step the world would take now, no longer than `longest`.
-  double step_length(double longest = INFINITY) const;
+  // One step, of step_length().
+  void step();
 
   // Removes overlaps left at the end (every sphere movable again): Gauss–Seidel projections until
   // the largest overlap is below tolerance_rel × own radius or max_sweeps. Returns the largest
@@ -161,7 +158,12 @@ class World {
   // The largest speed an awake sphere's surface reaches this step: the wake test's speed before
   // gravity, the contacts' after.
   double speed_bound(std::int32_t i) const;
+  // The wake test; it fills the grid of the spheres asleep since the resting list was built, which
+  // only it reads.
   void wake_touched();
+  // This step's length: settings.dt, or with adaptive steps what lets the fastest awake sphere move
+  // step_distance.
+  double step_length() const;
   void find_contacts();
   void warm_start();
   static constexpr int kGroups = 4;  // slabs of contacts swept at once
