@@ -279,17 +279,21 @@ void World::wake_touched() {
   std::vector<std::int32_t> to_wake;
   for_awake_in_parallel(wake_near, to_wake);
   if (to_wake.empty()) return;
+  const std::ptrdiff_t awake_before = static_cast<std::ptrdiff_t>(awake_ids_.size());
   for (std::int32_t j : to_wake)
     if (!awake_[j]) {
       set_awake(j, true);
       awake_ids_.push_back(j);
     }
-  std::sort(awake_ids_.begin(), awake_ids_.end());
+  // Sorting the whole list would be slow: a sorted run followed by a short one is the introsort's
+  // bad case (it fell back to heap sort, 2 % of a full bed's pour).
+  std::sort(awake_ids_.begin() + awake_before, awake_ids_.end());
+  std::inplace_merge(awake_ids_.begin(), awake_ids_.begin() + awake_before, awake_ids_.end());
   rebuild_moving();
 }
 
-// f(i, out) for every awake sphere i, in blocks of consecutive awake spheres; the blocks' outputs
-// are joined in order, so the result does not depend on the thread count. The cost per sphere
+// f(i, out) for every awake sphere i, in blocks of consecutive awake spheres; out becomes the
+// blocks' outputs joined in order, so the result does not depend on the thread count. The cost per sphere
 // varies (the rain scans the grid, a listed sphere walks its list), so there are several blocks per
 // thread, handed out as threads come free.
 template <class T, class F>
@@ -297,6 +301,7 @@ void World::for_awake_in_parallel(F&& f, std::vector<T>& out) {
   const int n = static_cast<int>(awake_ids_.size());
   const int threads = n >= 256 ? std::max(1, settings_.threads) : 1;
   if (threads == 1) {
+    out.clear();
     for (std::int32_t i : awake_ids_) f(i, out);
     return;
   }
@@ -306,15 +311,27 @@ void World::for_awake_in_parallel(F&& f, std::vector<T>& out) {
   // kept one's storage: the kept vectors' headers share cache lines.
   std::vector<std::vector<T>>& parts = block_outputs(static_cast<T*>(nullptr));
   parts.resize(blocks);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (int k = 0; k < blocks; ++k) {
-    std::vector<T> part;
-    part.swap(parts[k]);
-    part.clear();
-    for (int j = n * k / blocks; j < n * (k + 1) / blocks; ++j) f(awake_ids_[j], part);
-    parts[k].swap(part);
+  std::vector<std::size_t> offset(blocks + 1);
+#pragma omp parallel num_threads(threads)
+  {
+#pragma omp for schedule(dynamic, 1)
+    for (int k = 0; k < blocks; ++k) {
+      std::vector<T> part;
+      part.swap(parts[k]);
+      part.clear();
+      for (int j = n * k / blocks; j < n * (k + 1) / blocks; ++j) f(awake_ids_[j], part);
+      parts[k].swap(part);
+    }
+#pragma omp single
+    {
+      offset[0] = 0;
+      for (int k = 0; k < blocks; ++k) offset[k + 1] = offset[k] + parts[k].size();
+      out.resize(offset[blocks]);
+    }
+    // The join is a copy of the whole output (the contacts: 3 MB a step on a full bed): on threads.
+#pragma omp for schedule(static, 1)
+    for (int k = 0; k < blocks; ++k) std::copy(parts[k].begin(), parts[k].end(), out.begin() + static_cast<std::ptrdiff_t>(offset[k]));
   }
-  for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
 }
 
 void World::find_contacts() {
@@ -375,7 +392,6 @@ void World::find_contacts() {
                                  settings_.restitution_pw));
     }
   };
-  contacts_.clear();
   for_awake_in_parallel(contacts_of, contacts_);
 }
 
@@ -460,33 +476,67 @@ void World::group_contacts() {
     by_slot[slot] = e.id;
   }
   // Each awake sphere's run of contacts (the list is grouped by a), and each contact's group and
-  // rank in its run.
+  // rank in its run: in blocks, each counting its first rank back from its first contact.
   for (std::int32_t i : awake_ids_) contact_begin_[i] = contact_end_[i] = 0;
   std::vector<int>& key = scratch_.key;
+  const std::int64_t count = static_cast<std::int64_t>(contacts_.size());
   key.resize(contacts_.size());
+  const int blocks = loop_threads(count);
   int max_rank = 0;
-  for (std::size_t k = 0, run = 0; k < contacts_.size(); ++k) {
-    const Contact& c = contacts_[k];
-    run = k > 0 && contacts_[k - 1].a == c.a ? run + 1 : 0;
-    if (run == 0) contact_begin_[c.a] = static_cast<std::int32_t>(k);
-    contact_end_[c.a] = static_cast<std::int32_t>(k + 1);
-    max_rank = std::max(max_rank, static_cast<int>(run));
-    const int ga = slab(c.a);
-    key[k] = (contact_inverse_mass(c.b) > 0 && slab(c.b) != ga ? kGroups : ga) * 1024 + static_cast<int>(std::min<std::size_t>(run, 1023));
+#pragma omp parallel for num_threads(blocks) schedule(static, 1) reduction(max : max_rank)
+  for (int block = 0; block < blocks; ++block) {
+    const std::int64_t begin = count * block / blocks, end = count * (block + 1) / blocks;
+    std::int64_t run = 0;
+    while (begin < end && run < begin && contacts_[begin - run - 1].a == contacts_[begin].a) ++run;
+    for (std::int64_t k = begin; k < end; ++k) {
+      const Contact& c = contacts_[k];
+      if (k > begin) run = contacts_[k - 1].a == c.a ? run + 1 : 0;
+      if (run == 0) contact_begin_[c.a] = static_cast<std::int32_t>(k);
+      if (k + 1 == count || contacts_[k + 1].a != c.a) contact_end_[c.a] = static_cast<std::int32_t>(k + 1);
+      max_rank = std::max(max_rank, static_cast<int>(run));
+      const int ga = slab(c.a);
+      key[k] = (contact_inverse_mass(c.b) > 0 && slab(c.b) != ga ? kGroups : ga) * 1024 +
+               static_cast<int>(std::min<std::int64_t>(run, 1023));
+    }
   }
+  // A counting sort of the rows by key, spheres in slot order within a key. Each block of slots
+  // counts its keys, then scatters its rows from its share of each key's range (the shares in
+  // block order, so the order is the one-block order).
   const int ranks = std::min(max_rank + 1, 1024);
-  std::vector<std::int32_t>& start = scratch_.key_start;
-  start.assign(static_cast<std::size_t>((kGroups + 1) * ranks + 1), 0);
-  for (int& k : key) {
-    k = (k / 1024) * ranks + (k % 1024);
-    ++start[k + 1];
-  }
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  group_start_.resize(kGroups + 2);
-  for (int g = 0; g <= kGroups + 1; ++g) group_start_[g] = start[g * ranks];
+  const int keys = (kGroups + 1) * ranks;
+  const auto compact = [ranks](int k) { return (k / 1024) * ranks + k % 1024; };
+  const std::int64_t slots = static_cast<std::int64_t>(by_slot.size());
+  std::vector<std::int32_t>& next = scratch_.key_next;  // per block and key
+  next.assign(static_cast<std::size_t>(blocks) * keys, 0);
   order_.resize(contacts_.size());
-  for (std::int32_t i : by_slot)
-    for (std::int32_t k = contact_begin_[i]; k < contact_end_[i]; ++k) order_[start[key[k]]++] = k;
+#pragma omp parallel num_threads(blocks)
+  {
+#pragma omp for schedule(static, 1)
+    for (int block = 0; block < blocks; ++block)
+      for (std::int64_t slot = slots * block / blocks; slot < slots * (block + 1) / blocks; ++slot)
+        for (std::int32_t k = contact_begin_[by_slot[slot]]; k < contact_end_[by_slot[slot]]; ++k)
+          ++next[static_cast<std::size_t>(block) * keys + compact(key[k])];
+#pragma omp single
+    {
+      group_start_.resize(kGroups + 2);
+      std::int32_t row = 0;
+      for (int k = 0; k < keys; ++k) {
+        if (k % ranks == 0) group_start_[k / ranks] = row;
+        for (int block = 0; block < blocks; ++block) {
+          std::int32_t& share = next[static_cast<std::size_t>(block) * keys + k];
+          const std::int32_t rows = share;
+          share = row;
+          row += rows;
+        }
+      }
+      group_start_[kGroups + 1] = row;
+    }
+#pragma omp for schedule(static, 1)
+    for (int block = 0; block < blocks; ++block)
+      for (std::int64_t slot = slots * block / blocks; slot < slots * (block + 1) / blocks; ++slot)
+        for (std::int32_t k = contact_begin_[by_slot[slot]]; k < contact_end_[by_slot[slot]]; ++k)
+          order_[next[static_cast<std::size_t>(block) * keys + compact(key[k])]++] = k;
+  }
 }
 
 // The solver's copy of the step, in the order of group_contacts.
@@ -705,11 +755,15 @@ void World::step() {
   refresh_bins();
   prepare_lists();
   wake_touched();
-  v_max_ = 0.0;
-  for (std::int32_t i : awake_ids_) {
-    v_[i] += settings_.gravity * dt;
-    v_max_ = std::max(v_max_, v_[i].norm());
+  const std::int64_t awake = static_cast<std::int64_t>(awake_ids_.size());
+  double v_max = 0.0;
+#pragma omp parallel for num_threads(loop_threads(awake)) schedule(static) reduction(max : v_max)
+  for (std::int64_t k = 0; k < awake; ++k) {
+    Vec3& v = v_[awake_ids_[k]];
+    v += settings_.gravity * dt;
+    v_max = std::max(v_max, v.norm());
   }
+  v_max_ = v_max;
   find_contacts();
   warm_start();
   group_contacts();
@@ -723,7 +777,8 @@ void World::step() {
   counters_.sweeps += sweeps;
   counters_.contact_solves += static_cast<std::int64_t>(sweeps) * static_cast<std::int64_t>(contacts_.size());
   if (!converged) ++counters_.unconverged_steps;
-  for (std::int32_t i : awake_ids_) x_[i] += v_[i] * dt;
+#pragma omp parallel for num_threads(loop_threads(awake)) schedule(static)
+  for (std::int64_t k = 0; k < awake; ++k) x_[awake_ids_[k]] += v_[awake_ids_[k]] * dt;
   update_sleep();
   counters_.contact_steps += static_cast<std::int64_t>(contacts_.size());
   counters_.awake_sphere_steps += awake_count_;

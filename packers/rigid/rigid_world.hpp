@@ -249,7 +249,7 @@ class World {
     std::vector<std::int32_t> slab_start;     // first slot of each slab
     std::vector<std::int32_t> sphere_of_slot;
     std::vector<int> key;                     // per contact: group and rank in its sphere's run
-    std::vector<std::int32_t> key_start;      // first row of each key
+    std::vector<std::int32_t> key_next;       // per block of slots and key: the next row it fills
   } scratch_;
   // for_awake_in_parallel's per-block outputs, one set per output type, kept between steps.
   std::vector<std::vector<Contact>> contact_blocks_;
