@@ -1,7 +1,9 @@
 #include "packers/rigid/rigid_world.hpp"
 
 #include <Eigen/Geometry>
+#include <boost/pending/disjoint_sets.hpp>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -56,7 +58,8 @@ auto within_reach(const Vec3& x, double reach, F& f) {
 
 }  // namespace
 
-World::World(WallSet walls, const WorldSettings& settings) : walls_(std::move(walls)), settings_(settings) {
+World::World(WallSet walls, const WorldSettings& settings)
+    : walls_(std::move(walls)), settings_(settings), contact_margin_rel_(kSlopRel) {
   if (settings_.bounce_threshold <= 0) settings_.bounce_threshold = 4 * settings_.gravity.norm() * settings_.dt;
   dt_ = settings_.dt;
 }
@@ -119,7 +122,7 @@ void World::set_awake(int i, bool awake) {
 }
 
 double World::reach(double r, double v, double v_max) const {
-  return r + r_max_ + (v + v_max) * dt_ + kSlopRel * r;
+  return r + r_max_ + (v + v_max) * dt_ + contact_margin_rel_ * r;
 }
 
 // The resting list is rebuilt when a tenth of it has changed (or the largest sphere has grown,
@@ -371,7 +374,7 @@ void World::find_contacts() {
       const double speed_b = awake_[b] ? v_[b].norm() : 0.0;
       const double dist = std::sqrt(dist2);
       const double gap = dist - r_[a] - r_[b];
-      if (gap >= (speed_a + speed_b) * dt + kSlopRel * std::min(r_[a], r_[b])) return;
+      if (gap >= (speed_a + speed_b) * dt + contact_margin_rel_ * std::min(r_[a], r_[b])) return;
       // Coincident centres (never in a pour): separate along +z.
       const Vec3 n = dist > 0 ? Vec3((x_[a] - x_[b]) / dist) : Vec3(0, 0, 1);
       out.push_back(make_contact(a, b, n, gap, settings_.friction_pp, settings_.restitution_pp));
@@ -381,13 +384,13 @@ void World::find_contacts() {
     std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), [&](const Contact& p, const Contact& q) {
       return awake_[p.b] != awake_[q.b] ? awake_[p.b] < awake_[q.b] : p.b < q.b;
     });
-    const double wall_reach = r_[a] + speed_a * dt + kSlopRel * r_[a];
+    const double wall_reach = r_[a] + speed_a * dt + contact_margin_rel_ * r_[a];
     for (std::size_t k = 0; k < walls_.walls.size(); ++k) {
       const Wall& wall = walls_.walls[k];
       if (!wall_within(wall, x_[a], wall_reach)) continue;
       const WallPoint wp = closest_point(wall, x_[a]);
       const double gap = wp.distance - r_[a];
-      if (gap >= speed_a * dt + kSlopRel * r_[a]) continue;
+      if (gap >= speed_a * dt + contact_margin_rel_ * r_[a]) continue;
       out.push_back(make_contact(a, -1 - static_cast<int>(k), wp.normal, gap, settings_.friction_pw,
                                  settings_.restitution_pw));
     }
@@ -719,20 +722,48 @@ void World::update_sleep() {
 // Gauss–Seidel carries an impulse about one layer of contacts per sweep, so an awake column that
 // holds its own weight needs sweeps in proportion to its depth; with too few it sinks a little each
 // step, the motion wakes the spheres round it, and in a deep bed the whole bed ends up awake.
-// The depth is that of the awake spheres that carried load in the last step (the rain in flight
-// has contacts too, but carries nothing).
-int World::sweep_limit() const {
+// The depth is that of the deepest cluster of awake spheres joined by contacts that carried load in
+// the last step (the rain in flight has contacts too, but carries nothing). A sleeping sphere or a
+// wall under a cluster is a fixed support, so a sphere awake deep in a sleeping bed (a rattler) is a
+// cluster of its own one layer deep: the span of all awake load-bearing spheres would have given the
+// surface layer of a settling full bed half as many sweeps again as its own depth needs.
+int World::sweep_limit() {
   if (!(settings_.sweeps_per_layer > 0) || !(settings_.layer_height > 0)) return settings_.max_sweeps;
-  double z_low = INFINITY, z_high = -INFINITY;
+  // The load-bearing contacts of awake spheres, as (a, b) with b = -1 for a fixed support: one pass
+  // over the last step's contacts, then the clusters on this short list.
+  std::vector<std::array<std::int32_t, 2>>& bearing = scratch_.bearing;
+  bearing.clear();
   for (const Contact& c : prev_)
-    if (c.lambda_n > 0)
-      for (const std::int32_t i : {c.a, c.b})
-        if (i >= 0 && awake_[i]) {
-          z_low = std::min(z_low, x_[i].z());
-          z_high = std::max(z_high, x_[i].z());
-        }
-  if (z_high < z_low) return settings_.max_sweeps;  // no awake sphere carried load
-  const double layers = (z_high - z_low) / settings_.layer_height + 1;
+    if (c.lambda_n > 0 && awake_[c.a]) bearing.push_back({c.a, c.b >= 0 && awake_[c.b] ? c.b : -1});
+  if (bearing.empty()) return settings_.max_sweeps;  // no awake sphere carried load
+  std::vector<std::int32_t>& parent = scratch_.cluster_parent;
+  std::vector<std::int32_t>& rank = scratch_.cluster_rank;
+  std::vector<double>& z_low = scratch_.cluster_z_low;
+  std::vector<double>& z_high = scratch_.cluster_z_high;
+  parent.resize(x_.size());
+  rank.resize(x_.size());
+  z_low.resize(x_.size());
+  z_high.resize(x_.size());
+  boost::disjoint_sets<std::int32_t*, std::int32_t*> clusters(rank.data(), parent.data());
+  for (const auto& [a, b] : bearing)
+    for (const std::int32_t i : {a, b})
+      if (i >= 0) {
+        clusters.make_set(i);
+        z_low[i] = INFINITY;
+        z_high[i] = -INFINITY;
+      }
+  for (const auto& [a, b] : bearing)
+    if (b >= 0) clusters.union_set(a, b);
+  double deepest = 0.0;
+  for (const auto& [a, b] : bearing)
+    for (const std::int32_t i : {a, b})
+      if (i >= 0) {
+        const std::int32_t root = clusters.find_set(i);
+        z_low[root] = std::min(z_low[root], x_[i].z());
+        z_high[root] = std::max(z_high[root], x_[i].z());
+        deepest = std::max(deepest, z_high[root] - z_low[root]);
+      }
+  const double layers = deepest / settings_.layer_height + 1;
   return std::max(settings_.max_sweeps, static_cast<int>(std::ceil(settings_.sweeps_per_layer * layers)));
 }
 
@@ -793,6 +824,12 @@ double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
   // found again while overlaps remain, a few rounds at most. A bed the plain rounds leave above the
   // tolerance (a deep one) gets as many rounds more of project_upward.
   constexpr int kRounds = 5;
+  // The pairs listed are those within 0.1 r, not kSlopRel: the projection moves spheres by up to
+  // 0.1 r (the b3 half bed: median 0.013 r, the bed rising as its contacts part), and with 0.02 r
+  // the first round pressed spheres into pairs it had not listed, by up to 0.085 r on the full
+  // preset b bed, so two more rounds each redid most of the work (3,202 sweeps against 1,532).
+  constexpr double kFinalMarginRel = 0.1;
+  contact_margin_rel_ = kFinalMarginRel;
   for (int i = 0; i < size(); ++i) set_awake(i, true);
   lists_on_ = false;
   awake_ids_.resize(size());
@@ -810,6 +847,7 @@ double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
     worst = max_overlap_rel();
     if (worst <= tolerance_rel) break;
   }
+  contact_margin_rel_ = kSlopRel;
   return worst;
 }
 

@@ -20,6 +20,7 @@
 //
 // Conventions: a contact's normal points from its second body (sphere b or a wall) to sphere a;
 // u_n < 0 approaches. Sphere inertia 0.4 m r². Deterministic: every loop runs in index order.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -172,9 +173,9 @@ class World {
   void load_solver();
   // Threads for a loop of `count` independent iterations: one for a short loop.
   int loop_threads(std::int64_t count) const;
-  // The sweep limit of this step: max_sweeps, or sweeps_per_layer per layer of the awake load-bearing
-  // spheres.
-  int sweep_limit() const;
+  // The sweep limit of this step: max_sweeps, or sweeps_per_layer per layer of the deepest cluster
+  // of awake load-bearing spheres.
+  int sweep_limit();
   void store_solver();
   // u = relative velocity of a's surface point.
   Vec3 sphere_contact_velocity(const Contact& c) const;
@@ -223,6 +224,9 @@ class World {
   double dt_ = 0.0;  // this step's length
   double v_max_ = 0.0;  // fastest awake sphere after gravity, this step
   double time_ = 0.0;
+  // A pair (or sphere and wall) whose gap is below the distance both can close in the step plus
+  // this fraction of the smaller radius is a contact: kSlopRel in the pour, more in remove_overlaps.
+  double contact_margin_rel_;
 
   // Contact finding: spheres asleep at the last rebuild are in the resting list (in_resting_), the
   // others in the moving list. Spheres fallen asleep since wait in pending_ until the next rebuild.
@@ -250,6 +254,11 @@ class World {
     std::vector<std::int32_t> sphere_of_slot;
     std::vector<int> key;                     // per contact: group and rank in its sphere's run
     std::vector<std::int32_t> key_next;       // per block of slots and key: the next row it fills
+    // sweep_limit's load-bearing contacts and clusters (per sphere; only the awake load-bearing
+    // ones are set in a step).
+    std::vector<std::array<std::int32_t, 2>> bearing;
+    std::vector<std::int32_t> cluster_parent, cluster_rank;
+    std::vector<double> cluster_z_low, cluster_z_high;  // per cluster root
   } scratch_;
   // for_awake_in_parallel's per-block outputs, one set per output type, kept between steps.
   std::vector<std::vector<Contact>> contact_blocks_;

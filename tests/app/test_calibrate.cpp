@@ -196,9 +196,11 @@ TEST_CASE("packbed calibrate: a pour that does not finish is said, per run, not 
   for (const auto& row : report["runs"]) CHECK(row.value("pour_incomplete", "").find("did not settle") != std::string::npos);
   CHECK(c.out.find(std::to_string(report["runs"].size()) + " of the " + std::to_string(report["runs"].size()) +
                    " pours did not finish") != std::string::npos);
-  // The same scene without the cut finishes: no warning.
+  // The same scene without the cut finishes: no warning. (Not from friction 0.02: that end of the
+  // bracket leaves the column inside the insert, 2.8 sphere diameters wide, awake and sliding past
+  // max_time on some seeds; README "rigid: dem's numbers in a tenth of its time".)
   const std::string full = packbed::testing::tiny_scene_file("calibrate_settled", "[inserts]\ncount = 1\n");
   const auto f = run_packbed("calibrate --scene '" + full +
-                             "' --method rigid --target-porosity 0.9 --param friction --bracket 0.02,0.5 --threads 1");
+                             "' --method rigid --target-porosity 0.9 --param friction --bracket 0.05,0.5 --threads 1");
   CHECK(f.err.find("pour incomplete") == std::string::npos);
 }

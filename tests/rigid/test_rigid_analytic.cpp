@@ -1,6 +1,7 @@
 // The rigid world against cases with an exact answer: a bouncing sphere, a sphere on an incline,
 // a sphere seated on three others, an isolated collision's momentum and energy, an awake column
-// holding its weight, an overlap pushed out without a launch.
+// holding its weight, the sweeps that spheres on separate supports get, an overlap pushed out
+// without a launch.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -274,6 +275,29 @@ TEST_CASE("rigid: an awake column of 30 spheres gets the sweeps of 30 layers and
   CHECK(limit_fixed == 10);
   CHECK(fixed > 9.81 * 1e-4);  // more than one step's gravity left unbalanced
   CHECK(deep < 0.25 * fixed);
+}
+
+TEST_CASE("rigid: two spheres resting 30 layers apart, each on its own support, get the sweeps of one layer",
+          "[physics]") {
+  // One sphere on the floor, one on the flat top of a tube 60 r high, both awake (sleeping off).
+  // Each carries its weight into a fixed support, so neither needs more sweeps than a single layer:
+  // the sweep limit follows the deepest cluster of awake spheres joined by load-bearing contacts,
+  // not the height the load-bearing spheres span (which would give 31). Both stay at rest.
+  WorldSettings s = settings(1e-4, 0.19, 0.5);
+  s.sleeping = false;
+  s.max_sweeps = 10;
+  s.sweeps_per_layer = 1.0;
+  s.layer_height = 2 * r;
+  WallSet walls = floor_only();
+  const double top = 60 * r;
+  walls.walls.push_back(Tube{0.01, 0.02, top});
+  World world(walls, s);
+  world.add(Vec3(0, 0, r), Vec3::Zero(), r, rho);
+  world.add(Vec3(0.015, 0, top + r), Vec3::Zero(), r, rho);
+  for (int k = 0; k < 20; ++k) world.step();
+  CHECK(world.counters().largest_sweep_limit == 10);
+  CHECK(world.position(0).z() == Approx(r).epsilon(1e-6));
+  CHECK(world.position(1).z() == Approx(top + r).epsilon(1e-6));
 }
 
 TEST_CASE("rigid: the final projection frees a compressed column of 60 spheres, which plain sweeps cannot",
