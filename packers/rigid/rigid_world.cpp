@@ -296,9 +296,9 @@ void World::wake_touched() {
 }
 
 // f(i, out) for every awake sphere i, in blocks of consecutive awake spheres; out becomes the
-// blocks' outputs joined in order, so the result does not depend on the thread count. The cost per sphere
-// varies (the rain scans the grid, a listed sphere walks its list), so there are several blocks per
-// thread, handed out as threads come free.
+// blocks' outputs joined in order, so the result does not depend on the thread count. The cost per
+// sphere varies (the rain scans the grid, a listed sphere walks its list), so there are several
+// blocks per thread, handed out as threads come free.
 template <class T, class F>
 void World::for_awake_in_parallel(F&& f, std::vector<T>& out) {
   const int n = static_cast<int>(awake_ids_.size());
@@ -333,7 +333,8 @@ void World::for_awake_in_parallel(F&& f, std::vector<T>& out) {
     }
     // The join is a copy of the whole output (the contacts: 3 MB a step on a full bed): on threads.
 #pragma omp for schedule(static, 1)
-    for (int k = 0; k < blocks; ++k) std::copy(parts[k].begin(), parts[k].end(), out.begin() + static_cast<std::ptrdiff_t>(offset[k]));
+    for (int k = 0; k < blocks; ++k)
+      std::copy(parts[k].begin(), parts[k].end(), out.begin() + static_cast<std::ptrdiff_t>(offset[k]));
   }
 }
 
