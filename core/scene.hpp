@@ -121,8 +121,9 @@ struct RigidParameters {
   // less (tests/rigid); see bench/README.md "rigid".
   double step_fraction = 0.5;    // largest distance a sphere moves in a step, over the smallest radius
   int max_sweeps = 10;           // Gauss-Seidel sweeps per step, at most, in a shallow awake bed
-  // A step whose awake load-bearing spheres span L mean diameters of height gets up to
-  // sweeps_per_layer x L sweeps when that is more than max_sweeps (0: max_sweeps whatever the depth).
+  // A step whose deepest cluster of awake load-bearing spheres (joined by contacts that carry load)
+  // spans L mean diameters of height gets up to sweeps_per_layer x L sweeps when that is more than
+  // max_sweeps (0: max_sweeps whatever the depth).
   double sweeps_per_layer = 1.0;
   double sweep_tolerance = 1e-2; // sweeps stop when no impulse changes by more than this x m g dt
   bool sleeping = true;          // spheres at rest become obstacles until touched

@@ -42,8 +42,8 @@ struct WorldSettings {
   double step_distance = 0.0;         // [m]
   Vec3 gravity = Vec3(0, 0, -9.81);   // [m/s²]; tilt it to model an incline
   int max_sweeps = 20;                // Gauss–Seidel sweeps per step, at most (in a shallow awake bed)
-  // A step whose awake load-bearing spheres span L layers of layer_height gets up to
-  // sweeps_per_layer x L sweeps when that is more than max_sweeps (0: max_sweeps always).
+  // A step whose deepest cluster of awake load-bearing spheres spans L layers of layer_height gets
+  // up to sweeps_per_layer x L sweeps when that is more than max_sweeps (0: max_sweeps always).
   double sweeps_per_layer = 0.0;
   double layer_height = 0.0;          // [m] a layer of the bed: the mean diameter
   // Sweeps stop once no impulse changed by more than this fraction of the lightest sphere's weight
