@@ -822,8 +822,11 @@ void World::step() {
 double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
   // Every sphere movable: wake all, list every touching pair and wall once, project. Pushes can
   // press a sphere into one that was not listed (a bed still moving at the end), so the list is
-  // found again while overlaps remain, a few rounds at most. A bed the plain rounds leave above the
-  // tolerance (a deep one) gets as many rounds more of project_upward.
+  // found again while overlaps remain, a few rounds at most. A round that runs out of sweeps hands
+  // over to the other kind: the plain sweeps stall in a deep walled bed, where the upward ones
+  // (project_upward, a fifth of the budget) carry the excess to the top in a few hundred; those in
+  // turn stall on pairs side by side between walls (g 6 x 16 at 2.4e-9 r), which the plain ones
+  // part.
   constexpr int kRounds = 5;
   // The pairs listed are those within 0.1 r, not kSlopRel: the projection moves spheres by up to
   // 0.1 r (the b3 half bed: median 0.013 r, the bed rising as its contacts part), and with 0.02 r
@@ -836,6 +839,8 @@ double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
   awake_ids_.resize(size());
   std::iota(awake_ids_.begin(), awake_ids_.end(), 0);
   double worst = 0.0;
+  const int upward_budget = std::max(1, max_sweeps / 5);
+  bool upward = false;
   for (int round = 0; round < 2 * kRounds; ++round) {
     std::vector<Vec3> saved_v = v_;
     for (Vec3& v : v_) v.setZero();
@@ -843,10 +848,12 @@ double World::remove_overlaps(double tolerance_rel, int max_sweeps) {
     v_max_ = 0.0;
     find_contacts();
     v_ = std::move(saved_v);
-    counters_.final_sweeps +=
-        round < kRounds ? project_overlaps_in_groups(max_sweeps, tolerance_rel) : project_upward(max_sweeps, tolerance_rel);
+    const int budget = upward ? upward_budget : max_sweeps;
+    const int run = upward ? project_upward(budget, tolerance_rel) : project_overlaps_in_groups(budget, tolerance_rel);
+    counters_.final_sweeps += run;
     worst = max_overlap_rel();
     if (worst <= tolerance_rel) break;
+    if (run >= budget) upward = !upward;
   }
   contact_margin_rel_ = kSlopRel;
   return worst;

@@ -303,9 +303,9 @@ TEST_CASE("rigid: two spheres resting 30 layers apart, each on its own support, 
 TEST_CASE("rigid: the final projection frees a compressed column of 60 spheres, which plain sweeps cannot",
           "[physics]") {
   // Every contact of a column in a snug tube overlaps by 1e-3 r. Pushing both spheres of a pair apart
-  // moves the excess up one layer per sweep: five rounds of 50 such sweeps leave the column
-  // compressed. The upward rounds that follow free it, and the column then stands at its exact
-  // height, the top centre at r + 59 x 2r.
+  // moves the excess up a few layers per sweep: a round of 50 such sweeps runs out and leaves the
+  // column compressed. The upward round it hands over to frees it within its budget (a fifth of
+  // 50), and the column then stands at its exact height, the top centre at r + 59 x 2r.
   constexpr int layers = 60;
   WallSet tube;
   tube.radius = 1.02 * r;
@@ -316,7 +316,8 @@ TEST_CASE("rigid: the final projection frees a compressed column of 60 spheres, 
   for (int k = 0; k < layers; ++k) world.add(Vec3(0, 0, r - 1e-3 * r + pitch * k), Vec3::Zero(), r, rho);
   const double worst = world.remove_overlaps(1e-9, 50);
   CHECK(worst <= 1e-9);
-  CHECK(world.counters().final_sweeps > 5 * 50);  // the plain rounds ran out, the upward ones finished
+  CHECK(world.counters().final_sweeps > 50);       // the plain round ran out
+  CHECK(world.counters().final_sweeps <= 50 + 10);  // the upward round finished within its budget
   CHECK(world.position(layers - 1).z() == Approx(r + (layers - 1) * 2 * r).epsilon(1e-7));
 }
 
