@@ -162,10 +162,17 @@ void World::rebuild_moving() {
 template <class F>
 void World::for_each_near(const Vec3& x, double reach, F&& f) const {
   const auto visit = within_reach(x, reach, f);
+  for_each_still_resting(x, reach, visit);
+  bins_.for_each_moving(x, reach, visit);
+}
+
+// The resting list keeps the entries of spheres woken since it was built: those are skipped (the
+// moving list has them).
+template <class V>
+void World::for_each_still_resting(const Vec3& x, double reach, V&& visit) const {
   bins_.for_each_resting(x, reach, [&](const SphereBins::Entry& e) {
     if (in_resting_[e.id]) visit(e);
   });
-  bins_.for_each_moving(x, reach, visit);
 }
 
 template <class F>
@@ -192,9 +199,7 @@ void World::for_each_sleeping_candidate(std::int32_t a, double reach, F&& f) con
   }
   const Vec3& x = x_[a];
   const auto visit = within_reach(x, reach, f);
-  bins_.for_each_resting(x, reach, [&](const SphereBins::Entry& e) {
-    if (in_resting_[e.id]) visit(e);
-  });
+  for_each_still_resting(x, reach, visit);
   bins_.for_each_new_sleeper(x, reach, visit);
 }
 
@@ -513,13 +518,17 @@ void World::group_contacts() {
   std::vector<std::int32_t>& next = scratch_.key_next;  // per block and key
   next.assign(static_cast<std::size_t>(blocks) * keys, 0);
   order_.resize(contacts_.size());
+  // f(k, the block's entry of next for k's key) for the contacts k of a block's slots, in slot order.
+  const auto for_rows_of_block = [&](int block, auto&& f) {
+    for (std::int64_t slot = slots * block / blocks; slot < slots * (block + 1) / blocks; ++slot)
+      for (std::int32_t k = contact_begin_[by_slot[slot]]; k < contact_end_[by_slot[slot]]; ++k)
+        f(k, next[static_cast<std::size_t>(block) * keys + compact(key[k])]);
+  };
 #pragma omp parallel num_threads(blocks)
   {
 #pragma omp for schedule(static, 1)
     for (int block = 0; block < blocks; ++block)
-      for (std::int64_t slot = slots * block / blocks; slot < slots * (block + 1) / blocks; ++slot)
-        for (std::int32_t k = contact_begin_[by_slot[slot]]; k < contact_end_[by_slot[slot]]; ++k)
-          ++next[static_cast<std::size_t>(block) * keys + compact(key[k])];
+      for_rows_of_block(block, [](std::int32_t, std::int32_t& count) { ++count; });
 #pragma omp single
     {
       group_start_.resize(kGroups + 2);
@@ -537,9 +546,7 @@ void World::group_contacts() {
     }
 #pragma omp for schedule(static, 1)
     for (int block = 0; block < blocks; ++block)
-      for (std::int64_t slot = slots * block / blocks; slot < slots * (block + 1) / blocks; ++slot)
-        for (std::int32_t k = contact_begin_[by_slot[slot]]; k < contact_end_[by_slot[slot]]; ++k)
-          order_[next[static_cast<std::size_t>(block) * keys + compact(key[k])]++] = k;
+      for_rows_of_block(block, [&](std::int32_t k, std::int32_t& row) { order_[row++] = k; });
   }
 }
 

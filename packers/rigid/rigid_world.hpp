@@ -194,6 +194,9 @@ class World {
   // f(id, squared distance) for the spheres (awake or asleep) within reach of x.
   template <class F>
   void for_each_near(const Vec3& x, double reach, F&& f) const;
+  // visit(entry) for the resting list's entries near x whose spheres still sleep.
+  template <class V>
+  void for_each_still_resting(const Vec3& x, double reach, V&& visit) const;
   // The same for awake sphere a at its position, from its neighbour list when it walks one: every
   // sphere within reach whose pair with a can touch within the step (see neighbour_lists.hpp), and
   // perhaps others.

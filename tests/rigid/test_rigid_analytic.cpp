@@ -36,6 +36,17 @@ WorldSettings settings(double dt, double mu, double e) {
   return s;
 }
 
+// Settings for the sweep limit's depth rule: sleeping off (every sphere stays awake), 10 sweeps in
+// a shallow bed, one per layer of 2r beyond that (sweeps_per_layer 0: always 10).
+WorldSettings depth_rule_settings(double sweeps_per_layer) {
+  WorldSettings s = settings(1e-4, 0.19, 0.5);
+  s.sleeping = false;
+  s.max_sweeps = 10;
+  s.sweeps_per_layer = sweeps_per_layer;
+  s.layer_height = 2 * r;
+  return s;
+}
+
 // Steps a world whose sphere 0 bounces on the floor until it sleeps (or max_steps), calling
 // after_step(position before the step) after each step; returns the apexes, the highest point of
 // the centre above its rest height after each floor contact.
@@ -250,11 +261,7 @@ TEST_CASE("rigid: an awake column of 30 spheres gets the sweeps of 30 layers and
   // keeps sinking into its contacts (the overlap recovery pushing it back) and its spheres keep moving.
   constexpr int layers = 30;
   auto column_speed = [&](double sweeps_per_layer, int& limit) {
-    WorldSettings s = settings(1e-4, 0.19, 0.5);
-    s.sleeping = false;
-    s.max_sweeps = 10;
-    s.sweeps_per_layer = sweeps_per_layer;
-    s.layer_height = 2 * r;
+    const WorldSettings s = depth_rule_settings(sweeps_per_layer);
     WallSet tube;
     tube.radius = 1.02 * r;
     tube.height = 1.0;
@@ -283,11 +290,7 @@ TEST_CASE("rigid: two spheres resting 30 layers apart, each on its own support, 
   // Each carries its weight into a fixed support, so neither needs more sweeps than a single layer:
   // the sweep limit follows the deepest cluster of awake spheres joined by load-bearing contacts,
   // not the height the load-bearing spheres span (which would give 31). Both stay at rest.
-  WorldSettings s = settings(1e-4, 0.19, 0.5);
-  s.sleeping = false;
-  s.max_sweeps = 10;
-  s.sweeps_per_layer = 1.0;
-  s.layer_height = 2 * r;
+  const WorldSettings s = depth_rule_settings(1.0);
   WallSet walls = floor_only();
   const double top = 60 * r;
   walls.walls.push_back(Tube{0.01, 0.02, top});
