@@ -65,33 +65,38 @@ bool ContactSolver::sweep(std::size_t begin, std::size_t end, double tolerance2,
   return converged;
 }
 
-int ContactSolver::solve(const std::vector<std::int32_t>& group_start, int max_sweeps, double tolerance, int threads,
-                         bool& all_converged) {
-  start_ = bodies_;
-  for (SolverContact& c : contacts_) {
+void ContactSolver::warm_start(std::size_t begin, std::size_t end) {
+  for (std::size_t k = begin; k < end; ++k) {
+    SolverContact& c = contacts_[k];
     c.evaluated_in = -1;
     if (c.lambda_n > 0) apply(c, c.lambda_n * c.n + c.lambda_t, 0);
   }
+}
+
+int ContactSolver::solve(const SweepGroups& groups, int max_sweeps, double tolerance, int threads,
+                         bool& all_converged) {
+  start_ = bodies_;
   all_converged = true;
   if (contacts_.empty()) return 0;
-  const int groups = static_cast<int>(group_start.size()) - 2;
   const double tolerance2 = tolerance * tolerance;
   threads = contacts_.size() >= 1024 ? std::max(1, threads) : 1;
   int sweeps = 0;
   bool done = false;
-  std::vector<char> converged(groups + 1);
-  // The threads stay in one parallel region for all sweeps: the groups at once, then the boundary
-  // on one thread, a barrier after each.
+  std::vector<char> converged(groups.groups());
+  const std::vector<std::int32_t>& start = groups.row_start;
+  // The threads stay in one parallel region for the warm start and all sweeps. (Each body gets its
+  // starting impulses in row order, as on one thread: its rows lie in one group of each phase.)
 #pragma omp parallel num_threads(threads)
-  while (!done) {
-#pragma omp for schedule(static, 1)
-    for (int g = 0; g < groups; ++g) converged[g] = sweep(group_start[g], group_start[g + 1], tolerance2, sweeps + 1);
+  {
+    groups.for_each_in_phases([&](int g) { warm_start(start[g], start[g + 1]); });
+    while (!done) {
+      groups.for_each_in_phases([&](int g) { converged[g] = sweep(start[g], start[g + 1], tolerance2, sweeps + 1); });
 #pragma omp single
-    {
-      converged[groups] = sweep(group_start[groups], group_start[groups + 1], tolerance2, sweeps + 1);
-      ++sweeps;
-      all_converged = std::all_of(converged.begin(), converged.end(), [](char c) { return c != 0; });
-      done = all_converged || sweeps >= max_sweeps;
+      {
+        ++sweeps;
+        all_converged = std::all_of(converged.begin(), converged.end(), [](char c) { return c != 0; });
+        done = all_converged || sweeps >= max_sweeps;
+      }
     }
   }
   return sweeps;

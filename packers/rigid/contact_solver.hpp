@@ -7,15 +7,14 @@
 // neighbours lie near each other in memory). The world adds the solver's velocity change back.
 // (Single precision was tried: 4 % faster per update, and momentum no longer conserved to 1e-12.)
 //
-// Rows are swept group by group: groups 0..G-1 share no movable sphere and are swept at once on
-// threads, the last group (contacts across groups) after them on one thread. The order within
-// each group is the rows' order, so the result does not depend on the thread count.
+// Rows are swept group by group, the groups of a phase at once on threads (sweep_groups.hpp).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <vector>
 
 #include "core/vec.hpp"
+#include "packers/rigid/sweep_groups.hpp"
 
 namespace packbed::rigid {
 
@@ -47,13 +46,13 @@ class ContactSolver {
   std::vector<SolverContact>& contacts() { return contacts_; }
 
   // Applies the rows' starting impulses, then sweeps until no impulse changed by more than
-  // `tolerance` in a whole sweep, or max_sweeps. group_start has G + 2 entries: rows of group g
-  // are [group_start[g], group_start[g+1]), the last group is the boundary. Returns the sweeps run.
-  int solve(const std::vector<std::int32_t>& group_start, int max_sweeps, double tolerance, int threads,
-            bool& converged);
+  // `tolerance` in a whole sweep, or max_sweeps, in the order of `groups`. Returns the sweeps run.
+  int solve(const SweepGroups& groups, int max_sweeps, double tolerance, int threads, bool& converged);
 
  private:
   void apply(const SolverContact& c, const Vec3& impulse, int sweep);
+  // Rows begin..end: their starting impulses applied, none visited yet.
+  void warm_start(std::size_t begin, std::size_t end);
   bool sweep(std::size_t begin, std::size_t end, double tolerance2, int sweep_index);
 
   struct Body {

@@ -26,22 +26,24 @@ std::int64_t GroupedProjection::sweep(std::int32_t begin, std::int32_t end, cons
   return pushes;
 }
 
-int GroupedProjection::run(const std::vector<std::int32_t>& group_start, const WallSet& walls, int max_sweeps,
-                           double tolerance_rel, int threads, std::int64_t& pushes) {
-  const int groups = static_cast<int>(group_start.size()) - 2;
+int GroupedProjection::run(const SweepGroups& groups, const WallSet& walls, int max_sweeps, double tolerance_rel,
+                           int threads, std::int64_t& pushes) {
   threads = pairs_.size() >= 1024 ? std::max(1, threads) : 1;
-  std::vector<std::int64_t> group_pushes(static_cast<std::size_t>(groups) + 1);
+  std::vector<std::int64_t> group_pushes(static_cast<std::size_t>(groups.groups()));
+  const std::vector<std::int32_t>& start = groups.row_start;
   int sweeps = 0;
   bool moved = true;
+#pragma omp parallel num_threads(threads)
   while (moved && sweeps < max_sweeps) {
-    ++sweeps;
-#pragma omp parallel for num_threads(threads) schedule(static, 1)
-    for (int g = 0; g < groups; ++g) group_pushes[g] = sweep(group_start[g], group_start[g + 1], walls, tolerance_rel);
-    group_pushes[groups] = sweep(group_start[groups], group_start[groups + 1], walls, tolerance_rel);
-    std::int64_t sweep_pushes = 0;
-    for (const std::int64_t count : group_pushes) sweep_pushes += count;
-    pushes += sweep_pushes;
-    moved = sweep_pushes > 0;
+    groups.for_each_in_phases([&](int g) { group_pushes[g] = sweep(start[g], start[g + 1], walls, tolerance_rel); });
+#pragma omp single
+    {
+      ++sweeps;
+      std::int64_t sweep_pushes = 0;
+      for (const std::int64_t count : group_pushes) sweep_pushes += count;
+      pushes += sweep_pushes;
+      moved = sweep_pushes > 0;
+    }
   }
   return sweeps;
 }

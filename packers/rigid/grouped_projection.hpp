@@ -6,14 +6,15 @@
 // one layer). It works on a copy: the spheres in the world's solver slots, slab by slab, so that
 // the threads write far apart in memory, and the contacts in the world's sweep groups. (Swept on
 // the world's own arrays, where the spheres are in index order, two threads' writes shared cache
-// lines and took 2.7 times as long as one thread's sweeps in the contacts' order.) The slabs share
-// no sphere and are swept at once, the boundary group after them; the order depends on the
+// lines and took 2.7 times as long as one thread's sweeps in the contacts' order.) The groups of a
+// phase share no sphere and are swept at once (sweep_groups.hpp); the order depends on the
 // contacts alone, so the result is the same for any thread count.
 #include <cstdint>
 #include <vector>
 
 #include "core/vec.hpp"
 #include "geometry/wall_set.hpp"
+#include "packers/rigid/sweep_groups.hpp"
 
 namespace packbed::rigid {
 
@@ -29,11 +30,10 @@ class GroupedProjection {
   std::vector<Body>& bodies() { return bodies_; }
   std::vector<Pair>& pairs() { return pairs_; }  // in sweep order, group by group
 
-  // Sweeps until one moves nothing, or max_sweeps; group g holds pairs [group_start[g],
-  // group_start[g + 1]), the last group is the boundary. Returns the sweeps run; `pushes` counts
-  // the pushes.
-  int run(const std::vector<std::int32_t>& group_start, const WallSet& walls, int max_sweeps, double tolerance_rel,
-          int threads, std::int64_t& pushes);
+  // Sweeps in the order of `groups` until one moves nothing, or max_sweeps. Returns the sweeps run;
+  // `pushes` counts the pushes.
+  int run(const SweepGroups& groups, const WallSet& walls, int max_sweeps, double tolerance_rel, int threads,
+          std::int64_t& pushes);
 
  private:
   std::int64_t sweep(std::int32_t begin, std::int32_t end, const WallSet& walls, double tolerance_rel);

@@ -303,12 +303,14 @@ void World::wake_touched() {
 // f(i, out) for every awake sphere i, in blocks of consecutive awake spheres; out becomes the
 // blocks' outputs joined in order, so the result does not depend on the thread count. The cost per
 // sphere varies (the rain scans the grid, a listed sphere walks its list), so there are several
-// blocks per thread, handed out as threads come free.
+// blocks per thread, handed out as threads come free; a thread that runs `alongside` first takes
+// fewer.
 template <class T, class F>
-void World::for_awake_in_parallel(F&& f, std::vector<T>& out) {
+void World::for_awake_in_parallel(F&& f, std::vector<T>& out, const std::function<void()>& alongside) {
   const int n = static_cast<int>(awake_ids_.size());
   const int threads = n >= 256 ? std::max(1, settings_.threads) : 1;
   if (threads == 1) {
+    if (alongside) alongside();
     out.clear();
     for (std::int32_t i : awake_ids_) f(i, out);
     return;
@@ -322,6 +324,8 @@ void World::for_awake_in_parallel(F&& f, std::vector<T>& out) {
   std::vector<std::size_t> offset(blocks + 1);
 #pragma omp parallel num_threads(threads)
   {
+#pragma omp single nowait
+    if (alongside) alongside();
 #pragma omp for schedule(dynamic, 1)
     for (int k = 0; k < blocks; ++k) {
       std::vector<T> part;
@@ -343,7 +347,7 @@ void World::for_awake_in_parallel(F&& f, std::vector<T>& out) {
   }
 }
 
-void World::find_contacts() {
+void World::find_contacts(const std::function<void()>& alongside) {
   const double dt = dt_;
   // b >= 0 a sphere, else a wall.
   auto make_contact = [&](int a, int b, const Vec3& n, double gap, double mu, double e) {
@@ -401,7 +405,7 @@ void World::find_contacts() {
                                  settings_.restitution_pw));
     }
   };
-  for_awake_in_parallel(contacts_of, contacts_);
+  for_awake_in_parallel(contacts_of, contacts_, alongside);
 }
 
 Vec3 World::sphere_contact_velocity(const Contact& c) const {
@@ -443,9 +447,11 @@ void World::warm_start() {
 }
 
 // The contacts fall into kGroups slabs across x (cut at quantiles of the contacts, so the slabs
-// hold alike shares) and a boundary group: a contact whose two movable spheres lie in different
-// slabs. Slabs share no movable sphere, so their sweeps (the solver's, and the end-of-pour
-// projection's) can run at once; the boundary follows. The awake spheres get solver slots slab by
+// hold alike shares), swept at once (the solver's sweeps, and the end-of-pour projection's). A
+// contact whose two movable spheres lie in different slabs is swept after them: those across the
+// boundaries of slabs 0 | 1 and 2 | 3 at once (they share no sphere), then the rest (across 1 | 2,
+// or a slab narrower than a contact) on one thread, a third of the boundary contacts where all of
+// them were. The awake spheres get solver slots slab by
 // slab, in cell order within a slab, so a contact's two spheres lie near each other in memory.
 // Within a group the first contact of every sphere comes first, then every second one, and so on,
 // spheres in slot order: a sphere's contacts back to back would make each update wait for the one
@@ -471,6 +477,15 @@ void World::group_contacts() {
     for (int g = 1; g < kGroups; ++g) splits[g - 1] = *at(g);
   auto slab = [&](std::int32_t i) {
     return static_cast<int>(std::upper_bound(splits, splits + kGroups - 1, x_[i].x()) - splits);
+  };
+  // The groups: the slabs, the boundaries of slab pairs (0, 1), (2, 3), ..., then the rest.
+  constexpr int kPairBoundaries = kGroups / 2, kGroupCount = kGroups + kPairBoundaries + 1;
+  auto group_of = [&](const Contact& c) {
+    const int ga = slab(c.a);
+    if (contact_inverse_mass(c.b) == 0) return ga;
+    const int gb = slab(c.b), low = std::min(ga, gb);
+    if (ga == gb) return ga;
+    return std::max(ga, gb) == low + 1 && low % 2 == 0 ? kGroups + low / 2 : kGroupCount - 1;
   };
   std::vector<std::int32_t>& per_slab = scratch_.slab_start;
   per_slab.assign(kGroups + 1, 0);
@@ -503,16 +518,14 @@ void World::group_contacts() {
       if (run == 0) contact_begin_[c.a] = static_cast<std::int32_t>(k);
       if (k + 1 == count || contacts_[k + 1].a != c.a) contact_end_[c.a] = static_cast<std::int32_t>(k + 1);
       max_rank = std::max(max_rank, static_cast<int>(run));
-      const int ga = slab(c.a);
-      key[k] = (contact_inverse_mass(c.b) > 0 && slab(c.b) != ga ? kGroups : ga) * 1024 +
-               static_cast<int>(std::min<std::int64_t>(run, 1023));
+      key[k] = group_of(c) * 1024 + static_cast<int>(std::min<std::int64_t>(run, 1023));
     }
   }
   // A counting sort of the rows by key, spheres in slot order within a key. Each block of slots
   // counts its keys, then scatters its rows from its share of each key's range (the shares in
   // block order, so the order is the one-block order).
   const int ranks = std::min(max_rank + 1, 1024);
-  const int keys = (kGroups + 1) * ranks;
+  const int keys = kGroupCount * ranks;
   const auto compact = [ranks](int k) { return (k / 1024) * ranks + k % 1024; };
   const std::int64_t slots = static_cast<std::int64_t>(by_slot.size());
   std::vector<std::int32_t>& next = scratch_.key_next;  // per block and key
@@ -531,10 +544,12 @@ void World::group_contacts() {
       for_rows_of_block(block, [](std::int32_t, std::int32_t& count) { ++count; });
 #pragma omp single
     {
-      group_start_.resize(kGroups + 2);
+      std::vector<std::int32_t>& group_start = groups_.row_start;
+      group_start.resize(kGroupCount + 1);
+      groups_.phase_start = {0, kGroups, kGroups + kPairBoundaries, kGroupCount};
       std::int32_t row = 0;
       for (int k = 0; k < keys; ++k) {
-        if (k % ranks == 0) group_start_[k / ranks] = row;
+        if (k % ranks == 0) group_start[k / ranks] = row;
         for (int block = 0; block < blocks; ++block) {
           std::int32_t& share = next[static_cast<std::size_t>(block) * keys + k];
           const std::int32_t rows = share;
@@ -542,7 +557,7 @@ void World::group_contacts() {
           row += rows;
         }
       }
-      group_start_[kGroups + 1] = row;
+      group_start[kGroupCount] = row;
     }
 #pragma omp for schedule(static, 1)
     for (int block = 0; block < blocks; ++block)
@@ -648,7 +663,7 @@ int World::project_overlaps_in_groups(int sweeps, double tolerance_rel) {
     const Contact& c = contacts_[order_[p]];
     pairs[p] = GroupedProjection::Pair{solver_slot_[c.a], c.b >= 0 ? solver_slot_[c.b] : c.b};
   }
-  const int run = final_projection_.run(group_start_, walls_, sweeps, tolerance_rel, settings_.threads, counters_.projections);
+  const int run = final_projection_.run(groups_, walls_, sweeps, tolerance_rel, settings_.threads, counters_.projections);
   for (std::size_t slot = 0; slot < bodies.size(); ++slot) x_[scratch_.sphere_of_slot[slot]] = bodies[slot].x;
   return run;
 }
@@ -803,15 +818,17 @@ void World::step() {
     v_max = std::max(v_max, v.norm());
   }
   v_max_ = v_max;
-  find_contacts();
+  // The sweep limit reads the last step's contacts and the awake flags and positions, which the
+  // contact search reads too: it runs beside it.
+  int limit = settings_.max_sweeps;
+  find_contacts([&] { limit = sweep_limit(); });
   warm_start();
   group_contacts();
   load_solver();
   const double tolerance = settings_.sweep_tolerance * (min_weight_ * dt);
   bool converged = true;
-  const int limit = sweep_limit();
   counters_.largest_sweep_limit = std::max(counters_.largest_sweep_limit, limit);
-  const int sweeps = solver_.solve(group_start_, limit, tolerance, settings_.threads, converged);
+  const int sweeps = solver_.solve(groups_, limit, tolerance, settings_.threads, converged);
   store_solver();
   counters_.sweeps += sweeps;
   counters_.contact_solves += static_cast<std::int64_t>(sweeps) * static_cast<std::int64_t>(contacts_.size());

@@ -22,6 +22,7 @@
 // u_n < 0 approaches. Sphere inertia 0.4 m r². Deterministic: every loop runs in index order.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/vec.hpp"
@@ -165,10 +166,12 @@ class World {
   // This step's length: settings.dt, or with adaptive steps what lets the fastest awake sphere move
   // step_distance.
   double step_length() const;
-  void find_contacts();
+  // This step's contacts; `alongside` runs on one thread while the others start on them (work
+  // that reads what the search reads and writes nothing it reads).
+  void find_contacts(const std::function<void()>& alongside = {});
   void warm_start();
   static constexpr int kGroups = 4;  // slabs of contacts swept at once
-  // The contacts' sweep groups and order (order_, group_start_) and the awake spheres' solver slots.
+  // The contacts' sweep groups and order (order_, groups_) and the awake spheres' solver slots.
   void group_contacts();
   void load_solver();
   // Threads for a loop of `count` independent iterations: one for a short loop.
@@ -207,7 +210,7 @@ class World {
   template <class F>
   void for_each_sleeping_candidate(std::int32_t a, double reach, F&& f) const;
   template <class T, class F>
-  void for_awake_in_parallel(F&& f, std::vector<T>& out);
+  void for_awake_in_parallel(F&& f, std::vector<T>& out, const std::function<void()>& alongside = {});
   // Largest centre distance at which an awake sphere of radius r and speed v can touch anything
   // within the step (v_max: fastest awake sphere).
   double reach(double r, double v, double v_max) const;
@@ -247,7 +250,8 @@ class World {
   // The sweeps run in the solver on a copy: the awake spheres slab by slab, in cell order within a
   // slab (neighbours near in memory), and the contacts by sweep group (see load_solver).
   ContactSolver solver_;
-  std::vector<std::int32_t> order_, group_start_;  // solver row p is contacts_[order_[p]]
+  std::vector<std::int32_t> order_;  // solver row p is contacts_[order_[p]]
+  SweepGroups groups_;
   std::vector<std::int32_t> solver_slot_;  // per sphere, while awake
   std::vector<std::int32_t> contact_begin_, contact_end_;  // per awake sphere: its run in contacts_
   // load_solver's working space, kept between steps so that a step allocates nothing.

@@ -21,7 +21,10 @@ void SphereBins::rebuild(const Vec3& lo, const Vec3& hi, double cell, std::size_
   new_sleepers_.clear();
 }
 
-// Counting sort of the ids by cell, ascending id order kept within a cell.
+// Counting sort of the ids by cell, ascending id order kept within a cell. Each cell's count ends
+// up as its end, and the scatter, walking the ids backwards, moves it down to the cell's start: one
+// pass over the cells fewer than a copy of the starts as cursors (the cells, about four per sphere,
+// outnumber the moving spheres).
 void SphereBins::fill(const std::vector<std::int32_t>& ids, const std::vector<Vec3>& x, const std::vector<double>& r,
                       std::vector<std::int32_t>& start, std::vector<Entry>& entries) {
   const int cells = dims_[0] * dims_[1] * dims_[2];
@@ -29,14 +32,13 @@ void SphereBins::fill(const std::vector<std::int32_t>& ids, const std::vector<Ve
   cell_of_.resize(ids.size());
   for (std::size_t e = 0; e < ids.size(); ++e) {
     cell_of_[e] = flat(x[ids[e]]);
-    ++start[cell_of_[e] + 1];
+    ++start[cell_of_[e]];
   }
   for (int c = 0; c < cells; ++c) start[c + 1] += start[c];
   entries.resize(ids.size());
-  cursor_.assign(start.begin(), start.end() - 1);
-  for (std::size_t e = 0; e < ids.size(); ++e) {
+  for (std::size_t e = ids.size(); e-- > 0;) {
     const std::int32_t id = ids[e];
-    entries[cursor_[cell_of_[e]]++] = Entry{x[id].x(), x[id].y(), x[id].z(), r[id], id};
+    entries[--start[cell_of_[e]]] = Entry{x[id].x(), x[id].y(), x[id].z(), r[id], id};
   }
 }
 

@@ -99,7 +99,7 @@ class SphereBins {
   // Cell c holds entries[start[c] .. start[c+1]).
   std::vector<std::int32_t> resting_start_{0, 0}, moving_start_{0, 0}, outside_start_{0, 0}, new_sleepers_start_{0, 0};
   std::vector<Entry> resting_, moving_, outside_, new_sleepers_;
-  std::vector<std::int32_t> cell_of_, cursor_;  // scratch of fill
+  std::vector<std::int32_t> cell_of_;  // scratch of fill
 };
 
 }  // namespace packbed::rigid

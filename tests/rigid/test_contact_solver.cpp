@@ -6,6 +6,7 @@
 using namespace packbed;
 using packbed::rigid::ContactSolver;
 using packbed::rigid::SolverContact;
+using packbed::rigid::SweepGroups;
 
 namespace {
 
@@ -37,10 +38,10 @@ TEST_CASE("rigid solver: an open row closes once a later row of the same sweep m
   solver.set_body(1, Vec3::Zero(), Vec3::Zero());
   solver.set_body(2, Vec3::Zero(), Vec3::Zero());
   solver.contacts() = {touching_row(1, 2, inv_mass), touching_row(0, 1, inv_mass)};
-  // One group holding both rows, an empty boundary.
-  const std::vector<std::int32_t> group_start = {0, 2, 2};
+  // One group holding both rows.
+  const SweepGroups groups{{0, 2}, {0, 1}};
   bool converged = false;
-  const int sweeps = solver.solve(group_start, 500, 1e-14, 1, converged);
+  const int sweeps = solver.solve(groups, 500, 1e-14, 1, converged);
   REQUIRE(converged);
   CHECK(sweeps > 2);
   Vec3 momentum = Vec3::Zero();
@@ -65,7 +66,7 @@ TEST_CASE("rigid solver: rows that stay open change nothing and converge in one 
   solver.set_body(2, Vec3(0.4, 0, 0), Vec3::Zero());
   solver.contacts() = {touching_row(0, 1, 1.0), touching_row(1, 2, 1.0)};
   bool converged = false;
-  CHECK(solver.solve({0, 2, 2}, 50, 1e-14, 1, converged) == 1);
+  CHECK(solver.solve(SweepGroups{{0, 2}, {0, 1}}, 50, 1e-14, 1, converged) == 1);
   CHECK(converged);
   for (int slot = 0; slot < 3; ++slot) {
     CHECK(solver.velocity_change(slot).isZero(0));
@@ -79,14 +80,14 @@ TEST_CASE("rigid solver: rows that stay open change nothing and converge in one 
 // close in the second, where the middle sphere runs into the right one.
 TEST_CASE("rigid solver: a row reloaded in place for the next step forgets its last visit", "[physics]") {
   ContactSolver solver;
-  const std::vector<std::int32_t> group_start = {0, 2, 2};
+  const SweepGroups groups{{0, 2}, {0, 1}};
   bool converged = false;
   solver.set_bodies(3);
   solver.set_body(0, Vec3(4.0, 0, 0), Vec3::Zero());
   solver.set_body(1, Vec3::Zero(), Vec3::Zero());
   solver.set_body(2, Vec3(4.0, 0, 0), Vec3::Zero());
   solver.contacts() = {touching_row(0, 1, 1.0), touching_row(1, 2, 1.0)};
-  solver.solve(group_start, 200, 1e-14, 1, converged);
+  solver.solve(groups, 200, 1e-14, 1, converged);
   REQUIRE(converged);
   REQUIRE(solver.velocity_change(2).isZero(0));  // the right sphere ran ahead: its row stayed open
 
@@ -96,7 +97,7 @@ TEST_CASE("rigid solver: a row reloaded in place for the next step forgets its l
     c.lambda_n = 0;
     c.lambda_t.setZero();
   }
-  solver.solve(group_start, 200, 1e-14, 1, converged);
+  solver.solve(groups, 200, 1e-14, 1, converged);
   REQUIRE(converged);
   CHECK(solver.velocity_change(0).isZero(0));
   CHECK(solver.velocity_change(1).x() == Approx(-0.5).epsilon(1e-9));
