@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "geometry/wall.hpp"
+#include "packers/rigid/blocked_counting_sort.hpp"
 #include "packers/rigid/overlap_push.hpp"
 
 namespace packbed::rigid {
@@ -457,9 +458,12 @@ void World::warm_start() {
 // spheres in slot order: a sphere's contacts back to back would make each update wait for the one
 // before. The order depends on the contacts alone, so the packing is the same for any thread count.
 void World::group_contacts() {
+  const std::int64_t count = static_cast<std::int64_t>(contacts_.size());
+  const int blocks = loop_threads(count);
   std::vector<double>& xs = scratch_.contact_x;
-  xs.clear();
-  for (const Contact& c : contacts_) xs.push_back(x_[c.a].x());
+  xs.resize(contacts_.size());
+#pragma omp parallel for num_threads(blocks) schedule(static)
+  for (std::int64_t k = 0; k < count; ++k) xs[k] = x_[contacts_[k].a].x();
   // The quartiles: the median, then the median of each half (each its exact order statistic, so the
   // same as three selections over the whole, in two thirds of the work).
   // (Fewer contacts than groups are sorted: the halves would be empty.)
@@ -470,8 +474,13 @@ void World::group_contacts() {
     std::sort(xs.begin(), xs.end());
   } else {
     std::nth_element(xs.begin(), at(2), xs.end());
-    std::nth_element(xs.begin(), at(1), at(2));
-    std::nth_element(at(2) + 1, at(3), xs.end());
+#pragma omp parallel sections num_threads(blocks)
+    {
+#pragma omp section
+      std::nth_element(xs.begin(), at(1), at(2));
+#pragma omp section
+      std::nth_element(at(2) + 1, at(3), xs.end());
+    }
   }
   if (!xs.empty())
     for (int g = 1; g < kGroups; ++g) splits[g - 1] = *at(g);
@@ -487,25 +496,29 @@ void World::group_contacts() {
     if (ga == gb) return ga;
     return std::max(ga, gb) == low + 1 && low % 2 == 0 ? kGroups + low / 2 : kGroupCount - 1;
   };
-  std::vector<std::int32_t>& per_slab = scratch_.slab_start;
-  per_slab.assign(kGroups + 1, 0);
-  for (std::int32_t i : awake_ids_) ++per_slab[slab(i) + 1];
-  std::partial_sum(per_slab.begin(), per_slab.end(), per_slab.begin());
+  // The solver slots: the awake spheres by slab, in the moving list's (cell) order within a slab.
   std::vector<std::int32_t>& by_slot = scratch_.sphere_of_slot;
   by_slot.resize(awake_ids_.size());
-  for (const SphereBins::Entry& e : bins_.moving()) {
-    if (!awake_[e.id]) continue;
-    const std::int32_t slot = per_slab[slab(e.id)]++;
-    solver_slot_[e.id] = slot;
-    by_slot[slot] = e.id;
-  }
+  const std::vector<SphereBins::Entry>& moving = bins_.moving();
+  const std::int64_t entries = static_cast<std::int64_t>(moving.size());
+  const int slot_blocks = loop_threads(entries);
+  blocked_counting_sort(
+      slot_blocks, kGroups, scratch_.key_next, scratch_.slab_start,
+      [&](int block, auto&& f) {
+        for (std::int64_t e = entries * block / slot_blocks; e < entries * (block + 1) / slot_blocks; ++e)
+          if (awake_[moving[e].id]) f(slab(moving[e].id), moving[e].id);
+      },
+      [&](std::int32_t i, std::int32_t slot) {
+        solver_slot_[i] = slot;
+        by_slot[slot] = i;
+      });
   // Each awake sphere's run of contacts (the list is grouped by a), and each contact's group and
   // rank in its run: in blocks, each counting its first rank back from its first contact.
-  for (std::int32_t i : awake_ids_) contact_begin_[i] = contact_end_[i] = 0;
+  const std::int64_t awake = static_cast<std::int64_t>(awake_ids_.size());
+#pragma omp parallel for num_threads(loop_threads(awake)) schedule(static)
+  for (std::int64_t k = 0; k < awake; ++k) contact_begin_[awake_ids_[k]] = contact_end_[awake_ids_[k]] = 0;
   std::vector<int>& key = scratch_.key;
-  const std::int64_t count = static_cast<std::int64_t>(contacts_.size());
   key.resize(contacts_.size());
-  const int blocks = loop_threads(count);
   int max_rank = 0;
 #pragma omp parallel for num_threads(blocks) schedule(static, 1) reduction(max : max_rank)
   for (int block = 0; block < blocks; ++block) {
@@ -521,48 +534,24 @@ void World::group_contacts() {
       key[k] = group_of(c) * 1024 + static_cast<int>(std::min<std::int64_t>(run, 1023));
     }
   }
-  // A counting sort of the rows by key, spheres in slot order within a key. Each block of slots
-  // counts its keys, then scatters its rows from its share of each key's range (the shares in
-  // block order, so the order is the one-block order).
+  // The rows by key, spheres in slot order within a key.
   const int ranks = std::min(max_rank + 1, 1024);
   const int keys = kGroupCount * ranks;
   const auto compact = [ranks](int k) { return (k / 1024) * ranks + k % 1024; };
   const std::int64_t slots = static_cast<std::int64_t>(by_slot.size());
-  std::vector<std::int32_t>& next = scratch_.key_next;  // per block and key
-  next.assign(static_cast<std::size_t>(blocks) * keys, 0);
   order_.resize(contacts_.size());
-  // f(k, the block's entry of next for k's key) for the contacts k of a block's slots, in slot order.
-  const auto for_rows_of_block = [&](int block, auto&& f) {
-    for (std::int64_t slot = slots * block / blocks; slot < slots * (block + 1) / blocks; ++slot)
-      for (std::int32_t k = contact_begin_[by_slot[slot]]; k < contact_end_[by_slot[slot]]; ++k)
-        f(k, next[static_cast<std::size_t>(block) * keys + compact(key[k])]);
-  };
-#pragma omp parallel num_threads(blocks)
-  {
-#pragma omp for schedule(static, 1)
-    for (int block = 0; block < blocks; ++block)
-      for_rows_of_block(block, [](std::int32_t, std::int32_t& count) { ++count; });
-#pragma omp single
-    {
-      std::vector<std::int32_t>& group_start = groups_.row_start;
-      group_start.resize(kGroupCount + 1);
-      groups_.phase_start = {0, kGroups, kGroups + kPairBoundaries, kGroupCount};
-      std::int32_t row = 0;
-      for (int k = 0; k < keys; ++k) {
-        if (k % ranks == 0) group_start[k / ranks] = row;
-        for (int block = 0; block < blocks; ++block) {
-          std::int32_t& share = next[static_cast<std::size_t>(block) * keys + k];
-          const std::int32_t rows = share;
-          share = row;
-          row += rows;
-        }
-      }
-      group_start[kGroupCount] = row;
-    }
-#pragma omp for schedule(static, 1)
-    for (int block = 0; block < blocks; ++block)
-      for_rows_of_block(block, [&](std::int32_t k, std::int32_t& row) { order_[row++] = k; });
-  }
+  std::vector<std::int32_t>& key_start = scratch_.key_start;
+  blocked_counting_sort(
+      blocks, keys, scratch_.key_next, key_start,
+      [&](int block, auto&& f) {
+        for (std::int64_t slot = slots * block / blocks; slot < slots * (block + 1) / blocks; ++slot)
+          for (std::int32_t k = contact_begin_[by_slot[slot]]; k < contact_end_[by_slot[slot]]; ++k)
+            f(compact(key[k]), k);
+      },
+      [&](std::int32_t k, std::int32_t row) { order_[row] = k; });
+  groups_.row_start.resize(kGroupCount + 1);
+  for (int g = 0; g <= kGroupCount; ++g) groups_.row_start[g] = key_start[g * ranks];
+  groups_.phase_start = {0, kGroups, kGroups + kPairBoundaries, kGroupCount};
 }
 
 // The solver's copy of the step, in the order of group_contacts.
