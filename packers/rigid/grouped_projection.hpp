@@ -23,9 +23,11 @@ class GroupedProjection {
   struct Body {
     Vec3 x;
     double r = 0, inv_mass = 0;
+    std::int32_t moved_in = -1;  // the last sweep that moved it (-1: none)
   };
   struct Pair {
     std::int32_t a = 0, b = 0;  // body slots; b < 0: the wall -1 - b
+    std::int32_t clear_in = -1;  // the sweep that last found it clear, if none since pushed it (else -1)
   };
   std::vector<Body>& bodies() { return bodies_; }
   std::vector<Pair>& pairs() { return pairs_; }  // in sweep order, group by group
@@ -36,7 +38,7 @@ class GroupedProjection {
           std::int64_t& pushes);
 
  private:
-  std::int64_t sweep(std::int32_t begin, std::int32_t end, const WallSet& walls, double tolerance_rel);
+  std::int64_t sweep(std::int32_t begin, std::int32_t end, const WallSet& walls, double tolerance_rel, int sweep_index);
 
   std::vector<Body> bodies_;
   std::vector<Pair> pairs_;

@@ -703,11 +703,22 @@ int World::project_upward(int sweeps, double tolerance_rel) {
 // at rest, a sphere rolling away is not.
 void World::update_sleep() {
   if (!settings_.sleeping) return;
-  for (const Contact& c : contacts_)
-    if (c.lambda_n > 0) {
-      supported_[c.a] = 1;
-      if (c.b >= 0) supported_[c.b] = 1;
+  // The marks on threads: two contacts may mark the same sphere, each writing the same 1.
+  const std::int64_t count = static_cast<std::int64_t>(contacts_.size());
+  const auto mark = [&](char value, bool loaded_only) {
+#pragma omp parallel for num_threads(loop_threads(count)) schedule(static)
+    for (std::int64_t k = 0; k < count; ++k) {
+      const Contact& c = contacts_[k];
+      if (loaded_only && !(c.lambda_n > 0)) continue;
+#pragma omp atomic write
+      supported_[c.a] = value;
+      if (c.b >= 0) {
+#pragma omp atomic write
+        supported_[c.b] = value;
+      }
     }
+  };
+  mark(1, true);
   const double reach2 = std::pow(settings_.sleep_speed * settings_.sleep_time, 2);
   std::size_t kept = 0;
   for (std::int32_t i : awake_ids_) {
@@ -725,10 +736,7 @@ void World::update_sleep() {
     if (stays_awake) awake_ids_[kept++] = i;
   }
   awake_ids_.resize(kept);
-  for (const Contact& c : contacts_) {
-    supported_[c.a] = 0;
-    if (c.b >= 0) supported_[c.b] = 0;
-  }
+  mark(0, false);
 }
 
 // Gauss–Seidel carries an impulse about one layer of contacts per sweep, so an awake column that
