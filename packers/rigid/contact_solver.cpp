@@ -83,14 +83,15 @@ int ContactSolver::solve(const SweepGroups& groups, int max_sweeps, double toler
   int sweeps = 0;
   bool done = false;
   std::vector<char> converged(groups.groups());
-  const std::vector<std::int32_t>& start = groups.row_start;
+  const std::vector<std::int32_t>& row_start = groups.row_start;
   // The threads stay in one parallel region for the warm start and all sweeps. (Each body gets its
   // starting impulses in row order, as on one thread: its rows lie in one group of each phase.)
 #pragma omp parallel num_threads(threads)
   {
-    groups.for_each_in_phases([&](int g) { warm_start(start[g], start[g + 1]); });
+    groups.for_each_in_phases([&](int g) { warm_start(row_start[g], row_start[g + 1]); });
     while (!done) {
-      groups.for_each_in_phases([&](int g) { converged[g] = sweep(start[g], start[g + 1], tolerance2, sweeps + 1); });
+      groups.for_each_in_phases(
+          [&](int g) { converged[g] = sweep(row_start[g], row_start[g + 1], tolerance2, sweeps + 1); });
 #pragma omp single
       {
         ++sweeps;

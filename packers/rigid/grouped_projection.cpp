@@ -45,13 +45,13 @@ int GroupedProjection::run(const SweepGroups& groups, const WallSet& walls, int 
                            int threads, std::int64_t& pushes) {
   threads = pairs_.size() >= 1024 ? std::max(1, threads) : 1;
   std::vector<std::int64_t> group_pushes(static_cast<std::size_t>(groups.groups()));
-  const std::vector<std::int32_t>& start = groups.row_start;
+  const std::vector<std::int32_t>& row_start = groups.row_start;
   int sweeps = 0;
   bool moved = true;
 #pragma omp parallel num_threads(threads)
   while (moved && sweeps < max_sweeps) {
     groups.for_each_in_phases(
-        [&](int g) { group_pushes[g] = sweep(start[g], start[g + 1], walls, tolerance_rel, sweeps + 1); });
+        [&](int g) { group_pushes[g] = sweep(row_start[g], row_start[g + 1], walls, tolerance_rel, sweeps + 1); });
 #pragma omp single
     {
       ++sweeps;

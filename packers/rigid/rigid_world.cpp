@@ -452,8 +452,8 @@ void World::warm_start() {
 // contact whose two movable spheres lie in different slabs is swept after them: those across the
 // boundaries of slabs 0 | 1 and 2 | 3 at once (they share no sphere), then the rest (across 1 | 2,
 // or a slab narrower than a contact) on one thread, a third of the boundary contacts where all of
-// them were. The awake spheres get solver slots slab by
-// slab, in cell order within a slab, so a contact's two spheres lie near each other in memory.
+// them were. The awake spheres get solver slots slab by slab, in cell order within a slab, so a
+// contact's two spheres lie near each other in memory.
 // Within a group the first contact of every sphere comes first, then every second one, and so on,
 // spheres in slot order: a sphere's contacts back to back would make each update wait for the one
 // before. The order depends on the contacts alone, so the packing is the same for any thread count.
