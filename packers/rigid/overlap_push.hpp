@@ -28,12 +28,14 @@ inline double pair_push(const Vec3& xa, double ra, const Vec3& xb, double rb, do
 // Pushes that part both spheres over-relax: a pair is parted by this multiple of its push. A bed
 // at the end of a pour rests a little compressed in every contact, and a push that only just parts
 // a pair hands the excess to the next pair in line, so it leaves the bed about a layer per sweep;
-// parting 1.8 times as far carries it further each sweep (successive over-relaxation, which
-// converges for factors below 2 when both spheres of a pair move). On b with 3 inserts it took the final
-// projection from 4,958 to 1,358 sweeps and moved the bulk porosity by 1e-8 (bench/README.md
-// "Eighth version"). Not for a push that moves one sphere only (the final projection's upward
-// sweeps): there the excess of each push is carried into the next pair up and compounds.
-constexpr double kOverRelaxation = 1.8;
+// parting 1.9 times as far carries it further each sweep (successive over-relaxation, which
+// converges for factors below 2 when both spheres of a pair move). On b with 3 inserts 1.8 took the
+// final projection from 4,958 to 1,358 sweeps and moved the bulk porosity by 1e-8 (bench/README.md
+// "Eighth version"); 1.9 took the full preset b bed from 1,532 to 1,261 and the nine half-bed
+// designs from 46,101 to 41,216 in all, the bulk within 8e-6 ("Less serial work"). Not for a push
+// that moves one sphere only (the final projection's upward sweeps): there the excess of each push
+// is carried into the next pair up and compounds.
+constexpr double kOverRelaxation = 1.9;
 
 // Parts a pair by kOverRelaxation x `push` along n (from b to a), each sphere moving by its share
 // of the inverse masses (an obstacle, inverse mass 0, stays where it is).
