@@ -492,18 +492,20 @@ void World::group_contacts() {
   auto group_of = [&](const Contact& c) {
     const int ga = slab(c.a);
     if (contact_inverse_mass(c.b) == 0) return ga;
-    const int gb = slab(c.b), low = std::min(ga, gb);
+    const int gb = slab(c.b);
     if (ga == gb) return ga;
+    const int low = std::min(ga, gb);
     return std::max(ga, gb) == low + 1 && low % 2 == 0 ? kGroups + low / 2 : kGroupCount - 1;
   };
   // The solver slots: the awake spheres by slab, in the moving list's (cell) order within a slab.
+  // (The slabs' first slots, this sort's key_start, are not needed: the rows' sort reuses it.)
   std::vector<std::int32_t>& by_slot = scratch_.sphere_of_slot;
   by_slot.resize(awake_ids_.size());
   const std::vector<SphereBins::Entry>& moving = bins_.moving();
   const std::int64_t entries = static_cast<std::int64_t>(moving.size());
   const int slot_blocks = loop_threads(entries);
   blocked_counting_sort(
-      slot_blocks, kGroups, scratch_.key_next, scratch_.slab_start,
+      slot_blocks, kGroups, scratch_.key_next, scratch_.key_start,
       [&](int block, auto&& f) {
         for (std::int64_t e = entries * block / slot_blocks; e < entries * (block + 1) / slot_blocks; ++e)
           if (awake_[moving[e].id]) f(slab(moving[e].id), moving[e].id);

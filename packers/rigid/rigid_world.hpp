@@ -257,11 +257,10 @@ class World {
   // load_solver's working space, kept between steps so that a step allocates nothing.
   struct SolverOrderScratch {
     std::vector<double> contact_x;            // x of each contact's sphere a, for the slab cuts
-    std::vector<std::int32_t> slab_start;     // first slot of each slab (a key_start of the slots' sort)
     std::vector<std::int32_t> sphere_of_slot;
     std::vector<int> key;                     // per contact: group and rank in its sphere's run
     std::vector<std::int32_t> key_next;       // blocked_counting_sort's shares, per block and key
-    std::vector<std::int32_t> key_start;      // each key's first row
+    std::vector<std::int32_t> key_start;      // each key's first position in the last sort
     // sweep_limit's load-bearing contacts and clusters (per sphere; only the awake load-bearing
     // ones are set in a step).
     std::vector<std::array<std::int32_t, 2>> bearing;

@@ -23,8 +23,8 @@ void SphereBins::rebuild(const Vec3& lo, const Vec3& hi, double cell, std::size_
 
 // Counting sort of the ids by cell, ascending id order kept within a cell. Each cell's count ends
 // up as its end, and the scatter, walking the ids backwards, moves it down to the cell's start: one
-// pass over the cells fewer than a copy of the starts as cursors (the cells, about four per sphere,
-// outnumber the moving spheres).
+// pass over the cells fewer than a copy of the starts as cursors (the box has up to four cells per
+// sphere: about 30,000 on the full preset b bed, against some 12,500 moving spheres a step).
 void SphereBins::fill(const std::vector<std::int32_t>& ids, const std::vector<Vec3>& x, const std::vector<double>& r,
                       std::vector<std::int32_t>& start, std::vector<Entry>& entries) {
   const int cells = dims_[0] * dims_[1] * dims_[2];
