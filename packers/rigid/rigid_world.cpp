@@ -789,13 +789,27 @@ int World::sweep_limit() {
   return std::max(settings_.max_sweeps, static_cast<int>(std::ceil(settings_.sweeps_per_layer * layers)));
 }
 
-double World::step_length() const {
+// The speed exceeded by no more than kFastShare of the awake spheres sets the step, not the
+// fastest one: the fastest of a bed grows with the bed (0.79 / 0.93 / 1.03 m/s on average in the
+// rain of 10^4 / 1.6 10^5 / 10^6 spheres), and with it the steps per sphere. The few faster
+// spheres move further than step_distance; in a pour, whose shortest step is the one at the fastest
+// fall and whose longest is twice that, at most twice as far. Below 1 / kFastShare awake spheres
+// this is the fastest one.
+double World::step_length() {
   double dt = settings_.dt;
   if (settings_.dt_max > settings_.dt) {
-    // The fastest centre after this step's gravity, at the longest step.
-    double v = 0.0;
-    for (std::int32_t i : awake_ids_) v = std::max(v, v_[i].squaredNorm());
-    v = std::sqrt(v) + settings_.gravity.norm() * settings_.dt_max;
+    constexpr double kFastShare = 1e-3;
+    std::vector<double>& speed2 = scratch_.speed2;
+    speed2.resize(awake_ids_.size());
+    for (std::size_t k = 0; k < awake_ids_.size(); ++k) speed2[k] = v_[awake_ids_[k]].squaredNorm();
+    double v2 = 0.0;
+    if (!speed2.empty()) {
+      const auto rank = speed2.end() - 1 - static_cast<std::ptrdiff_t>(kFastShare * static_cast<double>(speed2.size()));
+      std::nth_element(speed2.begin(), rank, speed2.end());
+      v2 = *rank;
+    }
+    // That centre's speed after this step's gravity, at the longest step.
+    const double v = std::sqrt(v2) + settings_.gravity.norm() * settings_.dt_max;
     dt = std::clamp(settings_.step_distance / v, settings_.dt, settings_.dt_max);
   }
   return dt;

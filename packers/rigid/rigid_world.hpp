@@ -36,7 +36,8 @@ namespace packbed::rigid {
 
 struct WorldSettings {
   double dt = 1e-4;                   // [s] the step; with adaptive steps the shortest one
-  // Adaptive steps: each step is as long as lets the fastest awake centre move step_distance, within
+  // Adaptive steps: each step is as long as lets all but a thousandth of the awake centres move
+  // step_distance (rigid_world.cpp, step_length), within
   // [dt, dt_max] (dt_max <= dt: every step dt). The bounce threshold's default, 4 g dt, is at least
   // twice the approach speed a resting contact gains in a step, g dt_max, as long as dt_max <= 2 dt.
   double dt_max = 0.0;                // [s]
@@ -163,9 +164,9 @@ class World {
   // The wake test; it fills the grid of the spheres asleep since the resting list was built, which
   // only it reads.
   void wake_touched();
-  // This step's length: settings.dt, or with adaptive steps what lets the fastest awake sphere move
-  // step_distance.
-  double step_length() const;
+  // This step's length: settings.dt, or with adaptive steps what lets all but a thousandth of the
+  // awake spheres move no more than step_distance.
+  double step_length();
   // This step's contacts; `alongside` runs on one thread while the others start on them (work
   // that reads what the search reads and writes nothing it reads).
   void find_contacts(const std::function<void()>& alongside = {});
@@ -257,6 +258,7 @@ class World {
   // load_solver's working space, kept between steps so that a step allocates nothing.
   struct SolverOrderScratch {
     std::vector<double> contact_x;            // x of each contact's sphere a, for the slab cuts
+    std::vector<double> speed2;               // step_length's squared speeds of the awake spheres
     std::vector<std::int32_t> sphere_of_slot;
     std::vector<int> key;                     // per contact: group and rank in its sphere's run
     std::vector<std::int32_t> key_next;       // blocked_counting_sort's shares, per block and key

@@ -126,6 +126,33 @@ TEST_CASE("rigid: adaptive steps keep the fastest sphere to step_distance per st
   CHECK_FALSE(world.awake(0));
 }
 
+// The step follows the speed that no more than a thousandth of the awake spheres exceed: in a cloud
+// of N spheres falling apart at 0.5 m/s, N / 1000 faster ones leave the step at the cloud's speed,
+// one more sets it by their own. Below a thousand awake spheres the fastest one sets it.
+TEST_CASE("rigid: adaptive steps follow all but a thousandth of the awake spheres", "[physics]") {
+  const double dt = 1e-5, slow = 0.5, fast = 3.0;
+  WorldSettings s = settings(dt, 0.3, 0.5);
+  s.dt_max = 2 * dt;
+  s.step_distance = 0.75 * s.dt_max * slow;
+  const double at_slow = s.step_distance / (slow + 9.81 * s.dt_max);  // between dt and dt_max
+  REQUIRE(at_slow > dt);
+  REQUIRE(at_slow < s.dt_max);
+  // A lattice of spheres 10 r apart, far above the floor, nothing within reach of anything.
+  const auto first_step = [&](int count, int fast_count) {
+    World world(floor_only(), s);
+    for (int k = 0; k < count; ++k) {
+      const Vec3 x(10 * r * (k % 20 - 10), 10 * r * (k / 20 % 20 - 10), 0.5 + 10 * r * (k / 400));
+      world.add(x, Vec3(0, 0, k < fast_count ? -fast : -slow), r, rho);
+    }
+    world.step();
+    return world.last_dt();
+  };
+  CHECK(first_step(3000, 3) == Approx(at_slow).epsilon(1e-12));
+  CHECK(first_step(3000, 4) == dt);  // 4 above a thousandth of 3,000: the step at 3 m/s, dt at least
+  CHECK(first_step(999, 1) == dt);   // under a thousand: the fastest sphere
+  CHECK(first_step(999, 0) == Approx(at_slow).epsilon(1e-12));
+}
+
 TEST_CASE("rigid: a sphere on an incline rolls without slipping below the friction angle, slides above it",
           "[physics]") {
   // Gravity tilted by theta about y is a floor inclined by theta. Rolling without slipping needs
