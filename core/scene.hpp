@@ -112,8 +112,8 @@ struct DropParameters {
 // describes (pouring, insertion slab and rate, initial velocity, gravity); these are its numerical
 // settings. 0 = chosen by the packer from the scene, and reported as assumed.
 struct RigidParameters {
-  // [s] a fixed step; 0 = adaptive steps: step_fraction x r_min over the fastest awake sphere's speed,
-  // from the step at the largest fall speed up to twice that
+  // [s] a fixed step; 0 = adaptive steps: step_fraction x r_min over the speed that all but a
+  // thousandth of the awake spheres keep below, from the step at the largest fall speed up to twice that
   double dt = 0.0;
   // Default step: on a 5,000-sphere pour (60 mm, one tube) 0.1 gave porosity 0.4078 +- 0.0004 (s.e.,
   // 4 seeds), 0.3 0.4085 and 0.5 0.4086 (2 seeds each) in a third and a fifth of the steps, but at

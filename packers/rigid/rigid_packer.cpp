@@ -36,15 +36,16 @@ rigid::WorldSettings world_settings(const Scene& scene, double r_min, double r_m
   w.gravity = Vec3(0, 0, -g);
   // The fastest sphere is one that fell from the top of the slab to the floor.
   const double fall_speed = std::max(std::sqrt(v0 * v0 + 2 * g * std::max(top_z, 0.0)), std::sqrt(g * r_min));
-  // Unless the scene fixes the step, each step lets the fastest awake sphere move step_fraction of the
-  // smallest radius: the step at the fall speed while the rain lands, up to twice that as the bed
-  // slows (the bounce threshold below holds for twice the step; rigid_world.hpp).
+  // Unless the scene fixes the step, each step lets all but a thousandth of the awake spheres move
+  // step_fraction of the smallest radius (rigid_world.cpp, step_length): the step at the fall speed
+  // while the rain lands, up to twice that as the bed slows (the bounce threshold below holds for
+  // twice the step; rigid_world.hpp).
   w.dt = prm.dt > 0 ? prm.dt : prm.step_fraction * r_min / fall_speed;
   if (prm.dt == 0) {
     w.dt_max = 2 * w.dt;
     w.step_distance = prm.step_fraction * r_min;
     st.warnings.push_back("assumed: rigid steps of " + fmt(w.dt) + " .. " + fmt(w.dt_max) + " s (" +
-                          fmt(prm.step_fraction) + " of the smallest radius at the fastest awake sphere's speed; " +
+                          fmt(prm.step_fraction) + " of the smallest radius at the speed all but a thousandth of the awake spheres keep below; " +
                           "the shortest at the fall speed " + fmt(fall_speed) + " m/s)");
   }
   w.threads = threads;
